@@ -1,0 +1,101 @@
+#include "engine/algorithms/empowered_update.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/algorithms/empowered_dual.hpp"
+#include "engine/algorithms/reps_update.hpp"
+#include "engine/outcomes/rbf_features.hpp"
+
+namespace es {
+
+Mat EmpoweredUpdate::clamp_to_domain(const Mat& outcomes, const OutcomeSpace& space) {
+  Mat o = outcomes;
+  for (Eigen::Index a = 0; a < o.cols(); ++a) {
+    o.col(a) = o.col(a).cwiseMax(space.lo[a]).cwiseMin(space.hi[a]);
+  }
+  return o;
+}
+
+OutcomeGrid EmpoweredUpdate::integration_grid(const Mat& outcomes, const OutcomeSpace& space,
+                                              const UpdateSettings& s) {
+  const int cells = space.dim == 1 ? s.cells_1d : s.cells_2d;
+  if (s.integration_domain == "fixed") return OutcomeGrid::make(space.lo, space.hi, cells);
+  // Adaptive: the RBF bandwidths shrink with the outcome spread, and a grid over the whole
+  // domain would stop resolving them (cells of centimetres against features of millimetres).
+  Vec lo = outcomes.colwise().minCoeff().transpose();
+  Vec hi = outcomes.colwise().maxCoeff().transpose();
+  const Vec full = space.hi - space.lo;
+  for (Eigen::Index a = 0; a < lo.size(); ++a) {
+    const double extent = std::max(hi[a] - lo[a], 1e-9 * full[a]);
+    lo[a] = std::max(space.lo[a], lo[a] - s.domain_margin * extent);
+    hi[a] = std::min(space.hi[a], hi[a] + s.domain_margin * extent);
+    if (!(hi[a] > lo[a])) {  // all outcomes on the border of the domain
+      lo[a] = std::max(space.lo[a], hi[a] - 1e-9 * full[a]);
+      hi[a] = std::min(space.hi[a], lo[a] + 1e-9 * full[a]);
+    }
+  }
+  return OutcomeGrid::make(lo, hi, cells);
+}
+
+Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
+  report.algorithm = name();
+  const Eigen::Index N = in.theta.rows();
+  Mat phi, grid_phi;
+  double log_cell_volume = 0.0;
+  if (in.space.finite) {
+    const int M = in.space.classes();
+    phi = Mat::Zero(N, M);
+    for (Eigen::Index i = 0; i < N; ++i) {
+      const int c = std::clamp(static_cast<int>(std::lround(in.outcomes(i, 0))), 0, M - 1);
+      phi(i, c) = 1.0;
+    }
+    grid_phi = Mat::Identity(M, M);
+    report.cells = M;
+  } else {
+    const Mat o = clamp_to_domain(in.outcomes, in.space);
+    const RbfFeatures features = RbfFeatures::choose(o, s.features, in.rng);
+    const OutcomeGrid grid = integration_grid(o, in.space, s);
+    phi = features.evaluate(o);
+    grid_phi = features.evaluate(grid.points);
+    log_cell_volume = grid.log_cell_volume;
+    report.centers = features.centers();
+    report.bandwidths = features.bandwidths();
+    report.domain_lo = grid.lo;
+    report.domain_hi = grid.hi;
+    report.cells = grid.cells_per_axis;
+  }
+
+  if (!(s.beta > 0)) {
+    // beta = 0 is REPS exactly; the dual's outcome term is undefined there.
+    EmpoweredDual reps(in.rewards, s.epsilon);
+    const DualSolution sol = reps.solve(eta_, Vec());
+    eta_ = sol.eta;
+    report.eta = sol.eta;
+    report.mu = Vec::Zero(phi.cols());
+    report.dual = sol.value;
+    report.dual_iterations = sol.iterations;
+    report.gradient_norm = sol.gradient_norm;
+    report.converged = sol.converged;
+    report.sample_kl = sol.sample_kl;
+    return fit_weighted_policy(in, sol.weights, report);
+  }
+
+  EmpoweredDual dual(in.rewards, phi, grid_phi, log_cell_volume, s.epsilon, s.beta);
+  const double eta0 = dual.solve_reps_eta(eta_);
+  const DualSolution sol = dual.solve(eta0, Vec::Zero(phi.cols()));
+  eta_ = sol.eta;
+  report.eta = sol.eta;
+  report.mu = sol.mu;
+  report.dual = sol.value;
+  report.dual_iterations = sol.iterations;
+  report.gradient_norm = sol.gradient_norm;
+  report.converged = sol.converged;
+  report.sample_kl = sol.sample_kl;
+  if (!sol.converged) {
+    report.warnings.push_back("eq. 7 dual stopped with gradient " + std::to_string(sol.gradient_norm));
+  }
+  return fit_weighted_policy(in, sol.weights, report);
+}
+
+}  // namespace es

@@ -1,0 +1,74 @@
+#pragma once
+// One interface for every policy update: samples, rewards and outcomes in; a new Gaussian and
+// a report out. Implementations may keep state between iterations (warm starts, MORE's pool);
+// reset() forgets it.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/core/rng.hpp"
+#include "engine/policy/gaussian.hpp"
+#include "engine/tasks/outcome_space.hpp"
+
+namespace es {
+
+struct UpdateSettings {
+  double epsilon = 1.0;  // KL bound
+  double beta = 0.0;     // outcome-entropy trade-off (empowered)
+  int features = 20;     // K RBF centres
+  int cells_2d = 64;     // midpoint grid per axis, 2-D outcomes
+  int cells_1d = 512;    // midpoint grid, 1-D outcomes
+  // "fixed": the outcome space's whole domain box. "adaptive": the bounding box of the current
+  // outcomes grown by `domain_margin` of its extent on each side, inside the domain box.
+  std::string integration_domain = "adaptive";
+  double domain_margin = 1.0;
+  // MORE
+  int more_pool = 400;
+  double more_gamma = 0.99;
+  double more_h0 = -150.0;
+  double more_ridge = 1e-4;
+};
+
+struct UpdateInput {
+  const Gaussian& policy;
+  const Mat& theta;     // N x D, one sample per row
+  const Vec& rewards;   // N
+  const Mat& outcomes;  // N x d; a finite space stores the class index in column 0
+  const OutcomeSpace& space;
+  Rng& rng;
+};
+
+struct UpdateReport {
+  std::string algorithm;
+  double eta = 0.0;
+  Vec mu;
+  double dual = 0.0;
+  Vec weights;  // normalised
+  double ess = 0.0;
+  double kl = 0.0;         // KL(new || old) of the Gaussians
+  double sample_kl = 0.0;  // KL(w || uniform) on the samples
+  int dual_iterations = 0;
+  double gradient_norm = 0.0;
+  bool converged = true;
+  Mat centers;  // K x d RBF centres (empty for REPS/MORE/finite)
+  Vec bandwidths;
+  Vec domain_lo, domain_hi;
+  int cells = 0;
+  double omega = 0.0, entropy_target = 0.0;  // MORE
+  bool fallback = false;                     // an update fell back to a safer one
+  std::vector<std::string> warnings;
+};
+
+class PolicyUpdate {
+ public:
+  virtual ~PolicyUpdate() = default;
+  virtual std::string name() const = 0;
+  virtual Gaussian update(const UpdateInput& in, const UpdateSettings& settings, UpdateReport& report) = 0;
+  virtual void reset() {}
+};
+
+// "reps", "empowered" or "more"; throws InputError listing the valid names.
+std::unique_ptr<PolicyUpdate> make_policy_update(const std::string& name);
+const std::vector<std::string>& policy_update_names();
+
+}  // namespace es

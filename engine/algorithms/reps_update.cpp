@@ -1,0 +1,37 @@
+#include "engine/algorithms/reps_update.hpp"
+
+#include "engine/algorithms/empowered_dual.hpp"
+#include "engine/policy/weighted_ml.hpp"
+
+namespace es {
+
+Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateReport& report) {
+  report.weights = weights;
+  report.ess = effective_sample_size(weights);
+  auto fit = weighted_ml(in.theta, weights);
+  if (!fit) {
+    report.warnings.push_back("weighted ML failed (degenerate weights); policy kept");
+    report.fallback = true;
+    report.kl = 0.0;
+    return in.policy;
+  }
+  if (fit->repaired) report.warnings.push_back("covariance repaired to stay positive definite");
+  report.kl = fit->policy.kl_to(in.policy);
+  return fit->policy;
+}
+
+Gaussian RepsUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
+  report.algorithm = name();
+  EmpoweredDual dual(in.rewards, s.epsilon);
+  const DualSolution sol = dual.solve(eta_, Vec());
+  eta_ = sol.eta;
+  report.eta = sol.eta;
+  report.dual = sol.value;
+  report.dual_iterations = sol.iterations;
+  report.gradient_norm = sol.gradient_norm;
+  report.converged = sol.converged;
+  report.sample_kl = sol.sample_kl;
+  return fit_weighted_policy(in, sol.weights, report);
+}
+
+}  // namespace es

@@ -1,0 +1,22 @@
+#pragma once
+#include "engine/algorithms/policy_update.hpp"
+
+namespace es {
+
+// Finishes a weight-based update: weighted ML (Sec. II-E) and the report's ESS and KL. Shared
+// by REPS, Empowered Skills and MORE's fallback. Returns the old policy (and records a
+// warning) if the weights are degenerate.
+Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateReport& report);
+
+// Episodic REPS: w_i ~ exp(R_i / eta), eta from the dual g(eta) = eta*eps + eta*log mean exp(R/eta).
+class RepsUpdate final : public PolicyUpdate {
+ public:
+  std::string name() const override { return "reps"; }
+  Gaussian update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) override;
+  void reset() override { eta_ = -1; }
+
+ private:
+  double eta_ = -1;  // warm start
+};
+
+}  // namespace es

@@ -1,0 +1,136 @@
+#pragma once
+// Reads an options object with defaults, rejecting unknown keys, wrong types and non-finite
+// numbers with a message that names the key and where it came from.
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.hpp"
+#include "engine/core/types.hpp"
+
+namespace es {
+
+class OptionReader {
+ public:
+  OptionReader(const nlohmann::json& object, std::string context)
+      : object_(object), context_(std::move(context)) {
+    if (!object_.is_null() && !object_.is_object()) fail("", "must be a JSON object");
+  }
+
+  bool has(const std::string& key) const { return object_.is_object() && object_.contains(key); }
+
+  double number(const std::string& key, double fallback) {
+    const auto* v = take(key);
+    if (!v) return fallback;
+    if (!v->is_number()) fail(key, "must be a number");
+    const double x = v->get<double>();
+    if (!std::isfinite(x)) fail(key, "must be finite");
+    return x;
+  }
+  double non_negative(const std::string& key, double fallback) {
+    const double x = number(key, fallback);
+    if (x < 0) fail(key, "must not be negative (got " + std::to_string(x) + ")");
+    return x;
+  }
+  double positive(const std::string& key, double fallback) {
+    const double x = number(key, fallback);
+    if (!(x > 0)) fail(key, "must be positive (got " + std::to_string(x) + ")");
+    return x;
+  }
+  int integer(const std::string& key, int fallback, int min_value) {
+    const auto* v = take(key);
+    if (!v) return fallback;
+    if (!v->is_number_integer()) fail(key, "must be an integer");
+    const auto x = v->get<long long>();
+    if (x < min_value) fail(key, "must be at least " + std::to_string(min_value));
+    return static_cast<int>(x);
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    const auto* v = take(key);
+    if (!v) return fallback;
+    if (!v->is_boolean()) fail(key, "must be true or false");
+    return v->get<bool>();
+  }
+  std::string string(const std::string& key, const std::string& fallback) {
+    const auto* v = take(key);
+    if (!v) return fallback;
+    if (!v->is_string()) fail(key, "must be a string");
+    return v->get<std::string>();
+  }
+  Vec vector(const std::string& key, const Vec& fallback, Eigen::Index size = -1) {
+    const auto* v = take(key);
+    if (!v) return fallback;
+    if (!v->is_array()) fail(key, "must be an array of numbers");
+    Vec out(static_cast<Eigen::Index>(v->size()));
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      if (!(*v)[i].is_number()) fail(key, "must be an array of numbers");
+      out[static_cast<Eigen::Index>(i)] = (*v)[i].get<double>();
+      if (!std::isfinite(out[static_cast<Eigen::Index>(i)])) fail(key, "must hold finite numbers");
+    }
+    if (size >= 0 && out.size() != size) {
+      fail(key, "must have " + std::to_string(size) + " entries (got " + std::to_string(out.size()) + ")");
+    }
+    return out;
+  }
+  // The raw value (for nested objects and arrays the caller parses itself).
+  const nlohmann::json* raw(const std::string& key) { return take(key); }
+
+  // Call once every key has been read: any key left over is a typo or an unsupported option.
+  void finish() const {
+    if (!object_.is_object()) return;
+    for (const auto& [key, value] : object_.items()) {
+      if (!used_.count(key)) fail(key, "is not a known option" + known_list());
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(context_ + (key.empty() ? "" : ": '" + key + "'") + " " + what);
+  }
+  const std::string& context() const { return context_; }
+
+ private:
+  const nlohmann::json* take(const std::string& key) {
+    used_.insert(key);
+    if (!object_.is_object()) return nullptr;
+    auto it = object_.find(key);
+    if (it == object_.end() || it->is_null()) return nullptr;
+    return &*it;
+  }
+  std::string known_list() const {
+    std::string s;
+    for (const auto& k : used_) s += (s.empty() ? " (known: " : ", ") + k;
+    return s.empty() ? s : s + ")";
+  }
+
+  const nlohmann::json& object_;
+  std::string context_;
+  std::set<std::string> used_;
+};
+
+inline nlohmann::json to_json(const Vec& v) {
+  return nlohmann::json(std::vector<double>(v.data(), v.data() + v.size()));
+}
+inline nlohmann::json to_json(const Mat& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(to_json(Vec(m.row(i).transpose())));
+  return rows;
+}
+inline Vec vec_from_json(const nlohmann::json& j) {
+  Vec v(static_cast<Eigen::Index>(j.size()));
+  for (std::size_t i = 0; i < j.size(); ++i) v[static_cast<Eigen::Index>(i)] = j[i].get<double>();
+  return v;
+}
+inline Mat mat_from_json(const nlohmann::json& j) {
+  const auto rows = static_cast<Eigen::Index>(j.size());
+  const auto cols = rows ? static_cast<Eigen::Index>(j[0].size()) : 0;
+  Mat m(rows, cols);
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    if (static_cast<Eigen::Index>(j[i].size()) != cols) throw InputError("ragged matrix in JSON");
+    for (Eigen::Index k = 0; k < cols; ++k) m(i, k) = j[i][k].get<double>();
+  }
+  return m;
+}
+
+}  // namespace es

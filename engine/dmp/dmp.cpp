@@ -1,0 +1,117 @@
+#include "engine/dmp/dmp.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace es {
+
+Dmp::Dmp(DmpConfig config) : config_(config) {
+  if (config_.joints < 1 || config_.basis < 1 || !(config_.tau > 0) || !(config_.dt > 0) ||
+      config_.substeps < 1) {
+    throw std::invalid_argument("Dmp: invalid configuration");
+  }
+  const int n = config_.basis;
+  centers_.resize(n);
+  widths_.resize(n);
+  // Centres equally spaced in time over the movement, so in phase x = exp(-a_x t / tau).
+  for (int i = 0; i < n; ++i) {
+    const double t = n == 1 ? 0.5 : static_cast<double>(i) / (n - 1);
+    centers_[i] = std::exp(-alpha_x() * t);
+  }
+  for (int i = 0; i < n; ++i) {
+    const double gap = n == 1 ? 0.5 : (i + 1 < n ? centers_[i] - centers_[i + 1]
+                                                 : centers_[i - 1] - centers_[i]);
+    widths_[i] = 1.0 / (gap * gap);
+  }
+}
+
+Vec Dmp::forcing_features(double x) const {
+  Vec psi = (-(widths_.array() * (x - centers_.array()).square())).exp();
+  const double s = psi.sum();
+  return s > 1e-300 ? Vec(psi * (x / s)) : Vec(Vec::Zero(psi.size()));
+}
+
+JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) const {
+  const int J = config_.joints;
+  if (p.weights.rows() != J || p.weights.cols() != config_.basis || p.goal.size() != J ||
+      y0.size() != J || (p.goal_velocity.size() != 0 && p.goal_velocity.size() != J)) {
+    throw std::invalid_argument("Dmp::rollout: parameter sizes do not match the configuration");
+  }
+  const Vec gdot = p.goal_velocity.size() == J ? p.goal_velocity : Vec(Vec::Zero(J));
+  const double tau = config_.tau, T = config_.duration;
+  const double h = config_.dt / config_.substeps;
+  const double az = alpha_z(), bz = beta_z(), ax = alpha_x();
+  const Vec scale = config_.scale == ForcingScale::kAmplitude ? Vec(p.goal - y0) : Vec(Vec::Ones(J));
+
+  JointTrajectory out;
+  out.dt = config_.dt;
+  out.position.resize(steps + 1, J);
+  out.velocity.resize(steps + 1, J);
+  out.acceleration.resize(steps + 1, J);
+
+  Vec y = y0, z = Vec::Zero(J);
+  double x = 1.0, t = 0.0;
+  auto zdot = [&](double tt, double xx, const Vec& yy, const Vec& zz) {
+    const Vec gm = p.goal - gdot * (T - tt);
+    const Vec f = (p.weights * forcing_features(xx)).cwiseProduct(scale);
+    return Vec((az * (bz * (gm - yy) + tau * gdot - zz) + f) / tau);
+  };
+  for (int k = 0; k <= steps; ++k) {
+    const Vec zd = zdot(t, x, y, z);
+    out.position.row(k) = y.transpose();
+    out.velocity.row(k) = (z / tau).transpose();
+    out.acceleration.row(k) = (zd / tau).transpose();
+    if (k == steps) break;
+    for (int s = 0; s < config_.substeps; ++s) {
+      // Semi-implicit Euler: velocity first, then position with the new velocity.
+      z += h * zdot(t, x, y, z);
+      y += h * z / tau;
+      x += h * (-ax * x / tau);
+      t += h;
+    }
+  }
+  return out;
+}
+
+DmpParameters Dmp::imitate(const JointTrajectory& demo, bool with_goal_velocity,
+                           double ridge) const {
+  const int J = config_.joints, B = config_.basis;
+  const Eigen::Index K = demo.position.rows();
+  if (demo.position.cols() != J || K < 2) {
+    throw std::invalid_argument("Dmp::imitate: demonstration does not match the joints");
+  }
+  DmpParameters p;
+  p.goal = demo.position.row(K - 1).transpose();
+  p.goal_velocity = with_goal_velocity ? Vec(demo.velocity.row(K - 1).transpose()) : Vec(Vec::Zero(J));
+  const Vec y0 = demo.position.row(0).transpose();
+  const double tau = config_.tau, T = config_.duration;
+  const double az = alpha_z(), bz = beta_z(), ax = alpha_x();
+
+  Mat phi(K, B);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const double t = static_cast<double>(k) * demo.dt;
+    phi.row(k) = forcing_features(std::exp(-ax * t / tau)).transpose();
+  }
+  const Mat lhs = phi.transpose() * phi + ridge * Mat::Identity(B, B);
+  Eigen::LDLT<Mat> solver(lhs);
+  p.weights.resize(J, B);
+  for (int j = 0; j < J; ++j) {
+    Vec target(K);
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const double t = static_cast<double>(k) * demo.dt;
+      const double gm = p.goal[j] - p.goal_velocity[j] * (T - t);
+      target[k] = tau * tau * demo.acceleration(k, j) -
+                  az * (bz * (gm - demo.position(k, j)) + tau * p.goal_velocity[j] -
+                        tau * demo.velocity(k, j));
+    }
+    const double s = config_.scale == ForcingScale::kAmplitude ? p.goal[j] - y0[j] : 1.0;
+    if (std::abs(s) < 1e-9) {
+      p.weights.row(j).setZero();  // the forcing term cannot act on this joint
+      continue;
+    }
+    p.weights.row(j) = (solver.solve(phi.transpose() * target) / s).transpose();
+  }
+  return p;
+}
+
+}  // namespace es

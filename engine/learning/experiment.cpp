@@ -1,0 +1,173 @@
+#include "engine/learning/experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/json_options.hpp"
+#include "engine/tasks/task_registry.hpp"
+
+namespace es {
+namespace {
+
+MeanStd mean_std(const std::vector<double>& v) {
+  MeanStd m;
+  if (v.empty()) return m;
+  for (double x : v) m.mean += x;
+  m.mean /= static_cast<double>(v.size());
+  for (double x : v) m.std += (x - m.mean) * (x - m.mean);
+  m.std = std::sqrt(m.std / static_cast<double>(v.size()));
+  return m;
+}
+
+nlohmann::json mean_std_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+}  // namespace
+
+nlohmann::json dump_record(int trial, const ExperimentConfig& config, const IterationResult& it) {
+  const UpdateReport& u = it.report;
+  nlohmann::json domain = {{"lo", to_json(u.domain_lo)}, {"hi", to_json(u.domain_hi)}, {"cells", u.cells}};
+  return {{"trial", trial},
+          {"iteration", it.metrics.iteration},
+          {"algorithm", u.algorithm},
+          {"beta", config.update.beta},
+          {"epsilon", config.update.epsilon},
+          {"theta", to_json(it.theta)},
+          {"reward", to_json(it.shaped)},
+          {"outcome", to_json(it.outcomes)},
+          {"centers", to_json(u.centers)},
+          {"bandwidths", to_json(u.bandwidths)},
+          {"domain", domain},
+          {"eta", u.eta},
+          {"mu", to_json(u.mu)},
+          {"dual", u.dual},
+          {"weights", to_json(u.weights)},
+          {"kl", u.kl},
+          {"sample_kl", u.sample_kl},
+          {"dual_iterations", u.dual_iterations},
+          {"dual_converged", u.converged},
+          {"dual_gradient_norm", u.gradient_norm},
+          {"ess", u.ess},
+          {"mean_old", to_json(it.policy_before.mean())},
+          {"cov_old", to_json(it.policy_before.cov())},
+          {"mean_new", to_json(it.policy_after.mean())},
+          {"cov_new", to_json(it.policy_after.cov())}};
+}
+
+ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
+                                std::vector<std::string>* dump_lines) {
+  config.validate();
+  const auto start = std::chrono::steady_clock::now();
+  std::shared_ptr<const Task> task = make_task(config.task, config.task_options);
+  ExperimentResult result;
+  result.config = config;
+  result.outcome = config.outcome.empty() ? find_task(config.task).default_outcome : config.outcome;
+  task->outcome_index(result.outcome);  // validate before spending time
+  result.trials.resize(static_cast<std::size_t>(config.trials));
+  std::vector<std::vector<std::string>> dumps(static_cast<std::size_t>(config.trials));
+
+  const bool parallel_trials = config.trials >= config.threads;
+  ThreadPool pool(static_cast<std::size_t>(config.threads));
+  auto run_trial = [&](std::size_t t, ThreadPool* rollout_pool) {
+    Learner learner(task, config.algorithm, result.outcome, config.samples, config.seed, t);
+    TrialResult& tr = result.trials[t];
+    for (int i = 0; i < config.iterations; ++i) {
+      IterationResult it = learner.step(config.update, rollout_pool, false);
+      tr.curve.push_back(it.metrics);
+      tr.warnings += static_cast<int>(it.report.warnings.size());
+      if (dump_lines && hooks.dump) dumps[t].push_back(dump_record(static_cast<int>(t), config, it).dump());
+      if (i + 1 == config.iterations) {
+        tr.theta = std::move(it.theta);
+        tr.rewards = std::move(it.rewards);
+        tr.outcomes = std::move(it.outcomes);
+      }
+      if (hooks.on_iteration) hooks.on_iteration();
+    }
+    tr.final_policy = learner.policy();
+  };
+  if (parallel_trials) {
+    pool.parallel_for(result.trials.size(), [&](std::size_t t) { run_trial(t, nullptr); });
+  } else {
+    for (std::size_t t = 0; t < result.trials.size(); ++t) run_trial(t, &pool);
+  }
+  if (dump_lines) {
+    for (auto& d : dumps) dump_lines->insert(dump_lines->end(), d.begin(), d.end());
+  }
+
+  std::vector<double> pe, oe, ok, rw, ar;
+  for (const auto& tr : result.trials) {
+    const auto& last = tr.curve.back();
+    pe.push_back(last.policy_entropy);
+    oe.push_back(last.outcome_entropy);
+    ok.push_back(last.outcome_entropy_knn);
+    rw.push_back(last.reward_mean);
+    ar.push_back(last.outcome_area);
+  }
+  result.policy_entropy = mean_std(pe);
+  result.outcome_entropy = mean_std(oe);
+  result.outcome_entropy_knn = mean_std(ok);
+  result.reward = mean_std(rw);
+  result.outcome_area = mean_std(ar);
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+nlohmann::json summary_json(const ExperimentResult& r) {
+  nlohmann::json config = r.config.to_json();
+  config["outcome"] = r.outcome;
+  int warnings = 0;
+  for (const auto& t : r.trials) warnings += t.warnings;
+  return {{"config", config},
+          {"last_iteration",
+           {{"policy_entropy", mean_std_json(r.policy_entropy)},
+            {"outcome_entropy", mean_std_json(r.outcome_entropy)},
+            {"outcome_entropy_knn", mean_std_json(r.outcome_entropy_knn)},
+            {"reward", mean_std_json(r.reward)},
+            {"outcome_area", mean_std_json(r.outcome_area)}}},
+          {"warnings", warnings},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+std::string curves_csv(const ExperimentResult& r) {
+  std::ostringstream ss;
+  ss.precision(17);
+  ss << "trial,iteration,policy_entropy,outcome_entropy,reward_mean,reward_std,kl,eta,ess,"
+        "outcome_entropy_knn,outcome_area\n";
+  for (std::size_t t = 0; t < r.trials.size(); ++t) {
+    for (const auto& m : r.trials[t].curve) {
+      ss << t << ',' << m.iteration << ',' << m.policy_entropy << ',' << m.outcome_entropy << ','
+         << m.reward_mean << ',' << m.reward_std << ',' << m.kl << ',' << m.eta << ',' << m.ess << ','
+         << m.outcome_entropy_knn << ',' << m.outcome_area << '\n';
+    }
+  }
+  return ss.str();
+}
+
+nlohmann::json samples_json(const ExperimentResult& r) {
+  nlohmann::json trials = nlohmann::json::array();
+  for (std::size_t t = 0; t < r.trials.size(); ++t) {
+    const auto& tr = r.trials[t];
+    trials.push_back({{"trial", t},
+                      {"iteration", tr.curve.back().iteration},
+                      {"theta", to_json(tr.theta)},
+                      {"outcome", to_json(tr.outcomes)},
+                      {"reward", to_json(tr.rewards)},
+                      {"policy_mean", to_json(tr.final_policy.mean())},
+                      {"policy_cov", to_json(tr.final_policy.cov())}});
+  }
+  return {{"outcome_space", r.outcome}, {"trials", trials}};
+}
+
+void write_run_directory(const ExperimentResult& r, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  write_file_atomically(d / "summary.json", summary_json(r).dump(2) + "\n");
+  write_file_atomically(d / "curves.csv", curves_csv(r));
+  write_file_atomically(d / "samples.json", samples_json(r).dump() + "\n");
+}
+
+}  // namespace es

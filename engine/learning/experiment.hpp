@@ -1,0 +1,63 @@
+#pragma once
+// Runs the trials of one configuration and writes the run directory:
+//   summary.json  inputs, last-iteration mean/std across trials, wall time
+//   curves.csv    trial,iteration,policy_entropy,outcome_entropy,reward_mean,reward_std,kl,eta,ess
+//   samples.json  last iteration's parameters, outcomes and rewards per trial
+// and optionally one JSON line per policy update (--dump).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/learning/experiment_config.hpp"
+#include "engine/learning/learner.hpp"
+
+namespace es {
+
+struct TrialResult {
+  std::vector<IterationMetrics> curve;
+  // Last iteration's samples.
+  Mat theta;
+  Vec rewards;
+  Mat outcomes;
+  Gaussian final_policy;
+  int warnings = 0;
+};
+
+struct MeanStd {
+  double mean = 0, std = 0;
+};
+
+struct ExperimentResult {
+  ExperimentConfig config;
+  std::string outcome;  // resolved outcome space name
+  std::vector<TrialResult> trials;
+  double wall_seconds = 0;
+  MeanStd policy_entropy, outcome_entropy, outcome_entropy_knn, reward, outcome_area;
+};
+
+struct ExperimentHooks {
+  // Called after every iteration of every trial (from worker threads; must be thread-safe).
+  std::function<void()> on_iteration;
+  // If set, receives one JSON record per policy update (from worker threads, serialised by the
+  // runner in (trial, iteration) order at the end).
+  bool dump = false;
+};
+
+// Runs every trial; trials run in parallel when there are at least as many trials as threads,
+// otherwise rollouts do. Either way the numbers are the same for any thread count.
+ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
+                                std::vector<std::string>* dump_lines = nullptr);
+
+// The --dump record of one update.
+nlohmann::json dump_record(int trial, const ExperimentConfig& config, const IterationResult& it);
+
+nlohmann::json summary_json(const ExperimentResult& r);
+std::string curves_csv(const ExperimentResult& r);
+nlohmann::json samples_json(const ExperimentResult& r);
+// Writes summary.json, curves.csv and samples.json into dir (created if needed), atomically.
+void write_run_directory(const ExperimentResult& r, const std::string& dir);
+
+}  // namespace es

@@ -1,0 +1,95 @@
+#include "engine/learning/experiment_config.hpp"
+
+#include <cmath>
+
+#include "engine/algorithms/policy_update.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/json_options.hpp"
+#include "engine/tasks/task_registry.hpp"
+
+namespace es {
+
+void ExperimentConfig::apply_json(const nlohmann::json& j, const std::string& context) {
+  OptionReader r(j, context);
+  task = r.string("task", task);
+  if (const auto* t = r.raw("task_options")) {
+    if (!t->is_object()) r.fail("task_options", "must be a JSON object");
+    task_options = *t;
+  }
+  algorithm = r.string("algorithm", algorithm);
+  outcome = r.string("outcome", outcome);
+  iterations = r.integer("iterations", iterations, 1);
+  samples = r.integer("samples", samples, 2);
+  trials = r.integer("trials", trials, 1);
+  seed = static_cast<std::uint64_t>(r.integer("seed", static_cast<int>(seed), 0));
+  threads = r.integer("threads", threads, 1);
+  update.epsilon = r.positive("epsilon", update.epsilon);
+  update.beta = r.non_negative("beta", update.beta);
+  update.features = r.integer("features", update.features, 1);
+  update.cells_2d = r.integer("cells_2d", update.cells_2d, 2);
+  update.cells_1d = r.integer("cells_1d", update.cells_1d, 2);
+  update.integration_domain = r.string("integration_domain", update.integration_domain);
+  update.domain_margin = r.non_negative("domain_margin", update.domain_margin);
+  update.more_pool = r.integer("more_pool", update.more_pool, 2);
+  update.more_gamma = r.number("more_gamma", update.more_gamma);
+  update.more_h0 = r.number("more_h0", update.more_h0);
+  update.more_ridge = r.non_negative("more_ridge", update.more_ridge);
+  r.finish();
+  validate();
+}
+
+ExperimentConfig ExperimentConfig::from_json(const nlohmann::json& j, const std::string& context) {
+  ExperimentConfig c;
+  c.apply_json(j, context);
+  return c;
+}
+
+void ExperimentConfig::validate() const {
+  find_task(task);
+  make_policy_update(algorithm);
+  auto bad = [](const std::string& what) { throw InputError(what); };
+  if (!std::isfinite(update.epsilon) || !(update.epsilon > 0)) bad("epsilon must be a positive number (got " + std::to_string(update.epsilon) + ")");
+  if (!std::isfinite(update.beta) || update.beta < 0) bad("beta must be a non-negative number (got " + std::to_string(update.beta) + ")");
+  if (samples < 2) bad("samples must be at least 2 (got " + std::to_string(samples) + ")");
+  if (iterations < 1) bad("iterations must be at least 1");
+  if (trials < 1) bad("trials must be at least 1");
+  if (threads < 1) bad("threads must be at least 1");
+  if (update.integration_domain != "fixed" && update.integration_domain != "adaptive") {
+    bad("integration_domain must be \"fixed\" or \"adaptive\" (got \"" + update.integration_domain + "\")");
+  }
+  if (!(update.more_gamma > 0 && update.more_gamma <= 1)) bad("more_gamma must be in (0, 1]");
+}
+
+nlohmann::json ExperimentConfig::to_json() const {
+  return {{"task", task},
+          {"task_options", task_options},
+          {"algorithm", algorithm},
+          {"outcome", outcome},
+          {"iterations", iterations},
+          {"samples", samples},
+          {"trials", trials},
+          {"seed", seed},
+          {"threads", threads},
+          {"epsilon", update.epsilon},
+          {"beta", update.beta},
+          {"features", update.features},
+          {"cells_2d", update.cells_2d},
+          {"cells_1d", update.cells_1d},
+          {"integration_domain", update.integration_domain},
+          {"domain_margin", update.domain_margin},
+          {"more_pool", update.more_pool},
+          {"more_gamma", update.more_gamma},
+          {"more_h0", update.more_h0},
+          {"more_ridge", update.more_ridge}};
+}
+
+nlohmann::json load_json_file(const std::string& path) {
+  const std::string text = read_file(path);
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("'" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace es

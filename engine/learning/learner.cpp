@@ -1,0 +1,127 @@
+#include "engine/learning/learner.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/core/error.hpp"
+#include "engine/metrics/metrics.hpp"
+
+namespace es {
+
+Learner::Learner(std::shared_ptr<const Task> task, std::string algorithm, const std::string& outcome,
+                 int samples, std::uint64_t seed, std::uint64_t stream)
+    : task_(std::move(task)),
+      algorithm_(std::move(algorithm)),
+      update_(make_policy_update(algorithm_)),
+      samples_(samples),
+      seed_(mix_seed(seed, stream)),
+      rng_(seed_),
+      policy_(task_->initial_policy()) {
+  set_outcome(outcome);
+  if (samples_ < 2) throw InputError("samples must be at least 2");
+}
+
+void Learner::set_outcome(const std::string& name) { outcome_ = task_->outcome_index(name); }
+
+void Learner::set_algorithm(const std::string& name) {
+  update_ = make_policy_update(name);
+  algorithm_ = name;
+}
+
+void Learner::set_samples(int n) {
+  if (n < 2) throw InputError("samples must be at least 2");
+  samples_ = n;
+}
+
+void Learner::set_task(std::shared_ptr<const Task> task) {
+  if (task->parameter_dim() != task_->parameter_dim()) throw InputError("new task has another parameter size");
+  const std::string outcome = outcome_space().name;
+  task_ = std::move(task);
+  set_outcome(outcome);
+}
+
+std::string Learner::rng_state() const {
+  std::ostringstream ss;
+  ss << const_cast<Rng&>(rng_).engine();
+  return ss.str();
+}
+
+void Learner::set_rng_state(const std::string& state, int iteration) {
+  std::istringstream ss(state);
+  ss >> rng_.engine();
+  if (!ss) throw InputError("corrupt generator state in session");
+  iteration_ = iteration;
+}
+
+IterationMetrics measure_iteration(const Gaussian& policy, const Vec& rewards, const Mat& outcomes,
+                                   const OutcomeSpace& space) {
+  IterationMetrics m;
+  m.policy_entropy = policy.entropy();
+  if (space.finite) {
+    m.outcome_entropy = outcome_entropy_discrete(outcomes, space.classes());
+    m.outcome_entropy_knn = m.outcome_entropy;
+    m.outcome_area = 0;
+  } else {
+    m.outcome_entropy = outcome_entropy_gaussian(outcomes);
+    m.outcome_entropy_knn = outcome_entropy_knn(outcomes);
+    m.outcome_area = outcome_area(outcomes);
+  }
+  m.reward_mean = rewards.mean();
+  m.reward_std = std::sqrt((rewards.array() - m.reward_mean).square().mean());
+  return m;
+}
+
+IterationResult Learner::step(const UpdateSettings& settings, ThreadPool* pool, bool keep_traces,
+                              const RewardShaping& shaping) {
+  IterationResult res;
+  res.policy_before = policy_;
+  const auto N = static_cast<std::size_t>(samples_);
+  res.theta = policy_.sample(rng_, samples_);
+  res.rollouts.resize(N);
+  const std::uint64_t iter_seed = mix_seed(seed_, static_cast<std::uint64_t>(iteration_));
+  auto body = [&](std::size_t i) {
+    res.rollouts[i] = task_->rollout(res.theta.row(static_cast<Eigen::Index>(i)).transpose(),
+                                     mix_seed(iter_seed, i), keep_traces);
+  };
+  if (pool && pool->size() > 1) {
+    pool->parallel_for(N, body);
+  } else {
+    for (std::size_t i = 0; i < N; ++i) body(i);
+  }
+
+  const OutcomeSpace& space = outcome_space();
+  res.rewards.resize(samples_);
+  res.outcomes.resize(samples_, space.dim);
+  int invalid = 0;
+  for (std::size_t i = 0; i < N; ++i) {
+    const Rollout& r = res.rollouts[i];
+    const auto row = static_cast<Eigen::Index>(i);
+    // A rollout that went wrong still has a finite penalty reward; a NaN never reaches the update.
+    res.rewards[row] = std::isfinite(r.reward) ? r.reward : -1e9;
+    const Vec& o = r.outcomes[static_cast<std::size_t>(outcome_)];
+    if (o.allFinite() && o.size() == space.dim) {
+      res.outcomes.row(row) = o.transpose();
+    } else {  // keep the update finite: a broken outcome is put at the domain's corner
+      res.outcomes.row(row) = space.lo.size() == space.dim ? Eigen::RowVectorXd(space.lo.transpose())
+                                                           : Eigen::RowVectorXd(Eigen::RowVectorXd::Zero(space.dim));
+    }
+    if (!r.valid || !std::isfinite(r.reward) || !o.allFinite()) ++invalid;
+  }
+  res.shaped = shaping ? shaping(res.outcomes, space, res.rewards) : res.rewards;
+
+  res.metrics = measure_iteration(policy_, res.rewards, res.outcomes, space);
+  res.metrics.iteration = iteration_;
+  res.metrics.invalid_samples = invalid;
+
+  UpdateInput in{policy_, res.theta, res.shaped, res.outcomes, space, rng_};
+  policy_ = update_->update(in, settings, res.report);
+  if (invalid) res.report.warnings.push_back(std::to_string(invalid) + " sample(s) failed in simulation and got the penalty reward");
+  res.policy_after = policy_;
+  res.metrics.kl = res.report.kl;
+  res.metrics.eta = res.report.eta;
+  res.metrics.ess = res.report.ess;
+  ++iteration_;
+  return res;
+}
+
+}  // namespace es

@@ -1,0 +1,334 @@
+#include "engine/tasks/reacher/reacher_task.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "engine/core/json_options.hpp"
+
+namespace es {
+namespace {
+
+ReacherObstacle obstacle_from_json(const nlohmann::json& j, const std::string& context) {
+  OptionReader r(j, context);
+  ReacherObstacle o;
+  const std::string shape = r.string("shape", "circle");
+  const Vec c = r.vector("center", Vec::Zero(2), 2);
+  o.center = c;
+  if (shape == "circle") {
+    o.shape = ReacherObstacle::Shape::kCircle;
+    o.radius = r.positive("radius", 0.2);
+  } else if (shape == "box") {
+    o.shape = ReacherObstacle::Shape::kBox;
+    const Vec h = r.vector("half_extents", Vec::Constant(2, 0.2), 2);
+    if (!(h.array() > 0).all()) r.fail("half_extents", "must be positive");
+    o.half_extents = h;
+    o.angle = r.number("angle", 0.0);
+  } else {
+    r.fail("shape", "must be \"circle\" or \"box\" (got \"" + shape + "\")");
+  }
+  r.finish();
+  return o;
+}
+
+nlohmann::json obstacle_to_json(const ReacherObstacle& o) {
+  if (o.shape == ReacherObstacle::Shape::kCircle) {
+    return {{"shape", "circle"}, {"center", {o.center.x(), o.center.y()}}, {"radius", o.radius}};
+  }
+  return {{"shape", "box"},
+          {"center", {o.center.x(), o.center.y()}},
+          {"half_extents", {o.half_extents.x(), o.half_extents.y()}},
+          {"angle", o.angle}};
+}
+
+// Counts the steps at which some link overlaps an obstacle. Links are kinematic and obstacles
+// are dynamic sensors: Box2D only pairs bodies of which one is dynamic, and a sensor reports the
+// overlap without pushing anything.
+int touching_contacts(b2World& world) {
+  int n = 0;
+  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
+    if (c->IsTouching()) ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
+ReacherOptions ReacherOptions::from_json(const nlohmann::json& j) {
+  OptionReader r(j, "reacher task options");
+  ReacherOptions o;
+  o.links = r.integer("links", o.links, 3);
+  o.link_length = r.positive("link_length", o.link_length);
+  o.steps = r.integer("steps", o.steps, 1);
+  o.dt = r.positive("dt", o.dt);
+  o.basis = r.integer("basis", o.basis, 1);
+  o.target = r.vector("target", o.target, 2);
+  o.distance_cost = r.non_negative("distance_cost", o.distance_cost);
+  o.action_cost = r.non_negative("action_cost", o.action_cost);
+  o.obstacle_penalty = r.non_negative("obstacle_penalty", o.obstacle_penalty);
+  if (const auto* obs = r.raw("obstacles")) {
+    if (!obs->is_array()) r.fail("obstacles", "must be an array");
+    for (std::size_t i = 0; i < obs->size(); ++i) {
+      o.obstacles.push_back(obstacle_from_json((*obs)[i], r.context() + ": obstacles[" + std::to_string(i) + "]"));
+    }
+  }
+  o.outcome_joint = r.integer("outcome_joint", o.outcome_joint, 1);
+  if (o.outcome_joint > o.links) r.fail("outcome_joint", "must not exceed the number of links");
+  o.middle_joint_lo = r.vector("middle_joint_lo", o.middle_joint_lo, 2);
+  o.middle_joint_hi = r.vector("middle_joint_hi", o.middle_joint_hi, 2);
+  o.end_effector_lo = r.vector("end_effector_lo", o.end_effector_lo, 2);
+  o.end_effector_hi = r.vector("end_effector_hi", o.end_effector_hi, 2);
+  if (!(o.middle_joint_hi.array() > o.middle_joint_lo.array()).all()) r.fail("middle_joint_hi", "must exceed middle_joint_lo");
+  if (!(o.end_effector_hi.array() > o.end_effector_lo.array()).all()) r.fail("end_effector_hi", "must exceed end_effector_lo");
+  o.zone_cells = r.integer("zone_cells", o.zone_cells, 1);
+  o.initial_goal = r.vector("initial_goal", Vec::Zero(o.links), o.links);
+  o.initial_goal_std = r.positive("initial_goal_std", o.initial_goal_std);
+  o.initial_weight_std = r.positive("initial_weight_std", o.initial_weight_std);
+  r.finish();
+  return o;
+}
+
+nlohmann::json ReacherOptions::to_json() const {
+  nlohmann::json obs = nlohmann::json::array();
+  for (const auto& o : obstacles) obs.push_back(obstacle_to_json(o));
+  return {{"links", links},
+          {"link_length", link_length},
+          {"steps", steps},
+          {"dt", dt},
+          {"basis", basis},
+          {"target", {target.x(), target.y()}},
+          {"distance_cost", distance_cost},
+          {"action_cost", action_cost},
+          {"obstacle_penalty", obstacle_penalty},
+          {"obstacles", obs},
+          {"outcome_joint", outcome_joint},
+          {"middle_joint_lo", {middle_joint_lo.x(), middle_joint_lo.y()}},
+          {"middle_joint_hi", {middle_joint_hi.x(), middle_joint_hi.y()}},
+          {"end_effector_lo", {end_effector_lo.x(), end_effector_lo.y()}},
+          {"end_effector_hi", {end_effector_hi.x(), end_effector_hi.y()}},
+          {"zone_cells", zone_cells},
+          {"initial_goal", es::to_json(initial_goal.size() ? initial_goal : Vec(Vec::Zero(links)))},
+          {"initial_goal_std", initial_goal_std},
+          {"initial_weight_std", initial_weight_std}};
+}
+
+ReacherTask::ReacherTask(ReacherOptions options)
+    : options_(std::move(options)),
+      dmp_(DmpConfig{.joints = options_.links,
+                     .basis = options_.basis,
+                     .tau = options_.steps * options_.dt,
+                     .duration = options_.steps * options_.dt,
+                     .dt = options_.dt,
+                     .substeps = 10,
+                     .alpha_z = 25.0,
+                     // The start is stretched straight up, so most goals equal their start
+                     // angle and Ijspeert's (g - y0) scaling would switch the weights off.
+                     .scale = ForcingScale::kUnit}) {
+  if (options_.initial_goal.size() == 0) options_.initial_goal = Vec::Zero(options_.links);
+  start_ = Vec::Zero(options_.links);
+  start_[0] = std::numbers::pi / 2;
+
+  OutcomeSpace mj;
+  mj.name = "middle-joint";
+  mj.description = "position of the end of link " + std::to_string(options_.outcome_joint) +
+                   " at the last step (the paper's outcome)";
+  mj.unit = "m";
+  mj.dim = 2;
+  mj.lo = options_.middle_joint_lo;
+  mj.hi = options_.middle_joint_hi;
+  OutcomeSpace ee = mj;
+  ee.name = "end-effector";
+  ee.description = "position of the end effector at the last step";
+  ee.lo = options_.end_effector_lo;
+  ee.hi = options_.end_effector_hi;
+  OutcomeSpace zone;
+  zone.name = "middle-joint-zone";
+  zone.description = "cell of a " + std::to_string(options_.zone_cells) + "x" +
+                     std::to_string(options_.zone_cells) +
+                     " grid over the middle-joint domain in which the middle joint ends (finite)";
+  zone.unit = "class";
+  zone.dim = 1;
+  zone.finite = true;
+  for (int r = 0; r < options_.zone_cells; ++r) {
+    for (int c = 0; c < options_.zone_cells; ++c) {
+      zone.labels.push_back("zone x" + std::to_string(c) + " y" + std::to_string(r));
+    }
+  }
+  zone.labels.push_back("outside");
+  spaces_ = {mj, ee, zone};
+}
+
+std::vector<std::string> ReacherTask::parameter_names() const {
+  std::vector<std::string> names;
+  for (int j = 0; j < options_.links; ++j) {
+    for (int b = 0; b < options_.basis; ++b) {
+      names.push_back("q" + std::to_string(j) + ".w" + std::to_string(b));
+    }
+    names.push_back("q" + std::to_string(j) + ".goal");
+  }
+  return names;
+}
+
+Gaussian ReacherTask::initial_policy() const {
+  const int D = parameter_dim(), B = options_.basis;
+  Vec mean = Vec::Zero(D), var(D);
+  for (int j = 0; j < options_.links; ++j) {
+    for (int b = 0; b < B; ++b) var[j * (B + 1) + b] = options_.initial_weight_std * options_.initial_weight_std;
+    mean[j * (B + 1) + B] = options_.initial_goal[j];
+    var[j * (B + 1) + B] = options_.initial_goal_std * options_.initial_goal_std;
+  }
+  return Gaussian(mean, var.asDiagonal());
+}
+
+JointTrajectory ReacherTask::joint_trajectory(const Vec& theta) const {
+  const int J = options_.links, B = options_.basis;
+  DmpParameters p;
+  p.weights.resize(J, B);
+  p.goal.resize(J);
+  for (int j = 0; j < J; ++j) {
+    p.weights.row(j) = theta.segment(j * (B + 1), B).transpose();
+    p.goal[j] = theta[j * (B + 1) + B];
+  }
+  return dmp_.rollout(p, start_, options_.steps);
+}
+
+std::vector<Eigen::Vector2d> ReacherTask::forward_kinematics(const Vec& q) const {
+  std::vector<Eigen::Vector2d> pts{Eigen::Vector2d::Zero()};
+  double angle = 0.0;
+  for (int j = 0; j < options_.links; ++j) {
+    angle += q[j];
+    pts.push_back(pts.back() + options_.link_length * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
+  return pts;
+}
+
+Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep_trace) const {
+  const int J = options_.links, T = options_.steps;
+  const double dt = options_.dt, L = options_.link_length;
+  Rollout out;
+  if (theta.size() != parameter_dim() || !theta.allFinite()) {
+    out.valid = false;
+    out.warning = "reacher: parameters are not finite or have the wrong size";
+    out.reward = -1e9;
+    out.outcomes = {Vec::Zero(2), Vec::Zero(2), Vec::Constant(1, spaces_[2].classes() - 1)};
+    return out;
+  }
+  const JointTrajectory traj = joint_trajectory(theta);
+
+  // Link poses (centre, absolute angle) at every step, from the joint trajectory.
+  auto link_pose = [&](int k, int link, b2Vec2& centre, float& angle) {
+    double a = 0.0;
+    Eigen::Vector2d base = Eigen::Vector2d::Zero();
+    for (int j = 0; j <= link; ++j) {
+      a += traj.position(k, j);
+      if (j < link) base += L * Eigen::Vector2d(std::cos(a), std::sin(a));
+    }
+    const Eigen::Vector2d c = base + 0.5 * L * Eigen::Vector2d(std::cos(a), std::sin(a));
+    centre.Set(static_cast<float>(c.x()), static_cast<float>(c.y()));
+    angle = static_cast<float>(a);
+  };
+
+  b2World world(b2Vec2(0.0f, 0.0f));
+  std::vector<b2Body*> links(J);
+  for (int j = 0; j < J; ++j) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    link_pose(0, j, def.position, def.angle);
+    links[j] = world.CreateBody(&def);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(0.5 * L), 0.03f);
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.isSensor = true;
+    links[j]->CreateFixture(&fd);
+  }
+  for (const auto& o : options_.obstacles) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    def.position.Set(static_cast<float>(o.center.x()), static_cast<float>(o.center.y()));
+    def.angle = static_cast<float>(o.angle);
+    b2Body* body = world.CreateBody(&def);
+    b2FixtureDef fd;
+    b2CircleShape circle;
+    b2PolygonShape box;
+    if (o.shape == ReacherObstacle::Shape::kCircle) {
+      circle.m_radius = static_cast<float>(o.radius);
+      fd.shape = &circle;
+    } else {
+      box.SetAsBox(static_cast<float>(o.half_extents.x()), static_cast<float>(o.half_extents.y()));
+      fd.shape = &box;
+    }
+    fd.isSensor = true;
+    body->CreateFixture(&fd);
+  }
+
+  ReacherTrace trace;
+  auto record = [&] {
+    std::vector<Eigen::Vector2d> pts;
+    const b2Vec2 base = links[0]->GetWorldPoint(b2Vec2(static_cast<float>(-0.5 * L), 0.0f));
+    pts.emplace_back(base.x, base.y);
+    for (int j = 0; j < J; ++j) {
+      const b2Vec2 e = links[j]->GetWorldPoint(b2Vec2(static_cast<float>(0.5 * L), 0.0f));
+      pts.emplace_back(e.x, e.y);
+    }
+    return pts;
+  };
+  if (keep_trace) trace.joints.push_back(record());
+
+  int contact_steps = 0;
+  double action = 0.0;
+  for (int k = 0; k < T; ++k) {
+    for (int j = 0; j < J; ++j) {
+      b2Vec2 c0, c1;
+      float a0, a1;
+      link_pose(k, j, c0, a0);
+      link_pose(k + 1, j, c1, a1);
+      // Re-anchor on the exact pose, then let Box2D integrate the velocity that reaches the
+      // next pose in one step: tracking is exact and float drift cannot build up.
+      links[j]->SetTransform(c0, a0);
+      links[j]->SetLinearVelocity(b2Vec2((c1.x - c0.x) / static_cast<float>(dt), (c1.y - c0.y) / static_cast<float>(dt)));
+      links[j]->SetAngularVelocity((a1 - a0) / static_cast<float>(dt));
+    }
+    world.Step(static_cast<float>(dt), 1, 1);
+    if (touching_contacts(world) > 0) {
+      ++contact_steps;
+      if (keep_trace) trace.contact_steps.push_back(k + 1);
+    }
+    action += traj.acceleration.row(k).squaredNorm() * dt;
+    if (keep_trace) trace.joints.push_back(record());
+  }
+
+  const std::vector<Eigen::Vector2d> final_pts = record();
+  const Eigen::Vector2d ee = final_pts.back();
+  const Eigen::Vector2d mj = final_pts[options_.outcome_joint];
+  const double d2 = (ee - options_.target).squaredNorm();
+  out.reward = -options_.distance_cost * d2 - options_.action_cost * action -
+               options_.obstacle_penalty * contact_steps;
+  if (!std::isfinite(out.reward) || !ee.allFinite() || !mj.allFinite()) {
+    out.valid = false;
+    out.warning = "reacher: simulation produced a non-finite state";
+    out.reward = -1e9;
+  }
+
+  const OutcomeSpace& zone = spaces_[2];
+  int cls = zone.classes() - 1;  // "outside"
+  const Eigen::Vector2d rel = (mj - options_.middle_joint_lo).cwiseQuotient(options_.middle_joint_hi - options_.middle_joint_lo);
+  if ((rel.array() >= 0).all() && (rel.array() < 1).all()) {
+    const int n = options_.zone_cells;
+    cls = static_cast<int>(rel.y() * n) * n + static_cast<int>(rel.x() * n);
+  }
+  out.outcomes = {Vec(mj), Vec(ee), Vec::Constant(1, cls)};
+
+  if (keep_trace) {
+    trace.dt = dt;
+    trace.target = options_.target;
+    trace.obstacles = options_.obstacles;
+    trace.outcome_joint = options_.outcome_joint;
+    out.trace = std::move(trace);
+  }
+  return out;
+}
+
+}  // namespace es

@@ -1,0 +1,51 @@
+#pragma once
+// A task maps policy parameters theta to a rollout: a reward, one outcome per outcome space,
+// and (on request) a trace that the renderer can draw without knowing the physics engine.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine/core/types.hpp"
+#include "engine/policy/gaussian.hpp"
+#include "engine/tasks/outcome_space.hpp"
+#include "engine/tasks/reacher/reacher_trace.hpp"
+#include "engine/tasks/table_tennis/table_tennis_trace.hpp"
+
+namespace es {
+
+using RolloutTrace = std::variant<std::monostate, ReacherTrace, TableTennisTrace>;
+
+struct Rollout {
+  double reward = 0.0;
+  // outcomes[s] belongs to Task::outcome_spaces()[s]; a finite space stores its class index.
+  std::vector<Vec> outcomes;
+  // False when the simulation went wrong (NaN, body leaving the world): reward is then the
+  // task's finite penalty and `warning` says what happened.
+  bool valid = true;
+  std::string warning;
+  RolloutTrace trace;
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+  virtual std::string name() const = 0;
+  virtual int parameter_dim() const = 0;
+  virtual std::vector<std::string> parameter_names() const = 0;
+  virtual Gaussian initial_policy() const = 0;
+  virtual const std::vector<OutcomeSpace>& outcome_spaces() const = 0;
+  // Must be safe to call from several threads at once. `seed` drives any task noise (e.g. the
+  // ball launcher); the same theta and seed always give the same rollout.
+  virtual Rollout rollout(const Vec& theta, std::uint64_t seed, bool keep_trace) const = 0;
+  // The options this task was built from, with every default filled in.
+  virtual nlohmann::json options() const = 0;
+
+  // Index of the named outcome space; throws InputError listing the valid names.
+  int outcome_index(const std::string& name) const;
+};
+
+}  // namespace es
