@@ -1,0 +1,35 @@
+#pragma once
+// Headless drawing in one object: a headless GL context, a multisampled FrameTarget and the
+// DebugDraw batches. render() draws a DrawList and reads the frame back as an Image.
+#include <memory>
+#include <string>
+
+#include "ui/draw/debug_draw.hpp"
+#include "ui/draw/draw_list.hpp"
+#include "ui/gl/frame_target.hpp"
+#include "ui/gl/image.hpp"
+#include "ui/headless/headless_context.hpp"
+
+namespace es::ui {
+
+class OffscreenRenderer {
+ public:
+  explicit OffscreenRenderer(int samples = 4, const std::string& backend = "osmesa");
+  ~OffscreenRenderer();
+
+  // Draws without reading back (for timing); the result stays in target().
+  void draw(const DrawList& dl, int width, int height, Color background = colors::kWhite);
+  Image read_back();
+  Image render(const DrawList& dl, int width, int height, Color background = colors::kWhite);
+
+  const GlInfo& info() const { return context_->info(); }
+  FrameTarget& target() { return *target_; }
+
+ private:
+  std::unique_ptr<HeadlessContext> context_;
+  std::unique_ptr<DebugDraw> debug_draw_;
+  std::unique_ptr<FrameTarget> target_;
+  int samples_;
+};
+
+}  // namespace es::ui

@@ -1,0 +1,108 @@
+#include "ui/gl/frame_target.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "ui/gl/gl.hpp"
+
+namespace es::ui {
+
+FrameTarget::FrameTarget(int width, int height, int samples) : width_(width), height_(height) {
+  if (width <= 0 || height <= 0) throw std::runtime_error("frame target needs a positive size");
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = std::clamp(samples, 1, std::max(1, static_cast<int>(max_samples)));
+  create();
+}
+
+FrameTarget::~FrameTarget() { destroy(); }
+
+void FrameTarget::resize(int width, int height) {
+  if (width == width_ && height == height_) return;
+  if (width <= 0 || height <= 0) throw std::runtime_error("frame target needs a positive size");
+  destroy();
+  width_ = width;
+  height_ = height;
+  create();
+}
+
+void FrameTarget::create() {
+  glGenRenderbuffers(1, &msaa_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
+  glGenRenderbuffers(1, &msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+  glGenFramebuffers(1, &msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("multisampled framebuffer incomplete (" + std::to_string(samples_) + " samples)");
+  }
+
+  glGenTextures(1, &resolve_texture_);
+  glBindTexture(GL_TEXTURE_2D, resolve_texture_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glGenFramebuffers(1, &resolve_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture_, 0);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("resolve framebuffer incomplete");
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void FrameTarget::destroy() {
+  if (msaa_fbo_) glDeleteFramebuffers(1, &msaa_fbo_);
+  if (resolve_fbo_) glDeleteFramebuffers(1, &resolve_fbo_);
+  if (msaa_color_) glDeleteRenderbuffers(1, &msaa_color_);
+  if (msaa_depth_) glDeleteRenderbuffers(1, &msaa_depth_);
+  if (resolve_texture_) glDeleteTextures(1, &resolve_texture_);
+  msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_texture_ = 0;
+}
+
+void FrameTarget::begin(float r, float g, float b, float a) {
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glViewport(0, 0, width_, height_);
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(r, g, b, a);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void FrameTarget::resolve() {
+  glDisable(GL_SCISSOR_TEST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+Image FrameTarget::read_pixels() const {
+  Image img;
+  img.width = width_;
+  img.height = height_;
+  img.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  // GL's rows start at the bottom; flip in place.
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  std::vector<std::uint8_t> tmp(row);
+  for (int y = 0; y < height_ / 2; ++y) {
+    std::uint8_t* a = &img.rgba[static_cast<std::size_t>(y) * row];
+    std::uint8_t* b = &img.rgba[static_cast<std::size_t>(height_ - 1 - y) * row];
+    std::memcpy(tmp.data(), a, row);
+    std::memcpy(a, b, row);
+    std::memcpy(b, tmp.data(), row);
+  }
+  return img;
+}
+
+}  // namespace es::ui

@@ -1,0 +1,39 @@
+#pragma once
+// The render target shared by the window and the exporter: a multisampled framebuffer object
+// (colour + depth) that views draw into, resolved into a plain texture that the window shows
+// (e.g. with ImGui::Image) and the exporter reads back.
+#include "ui/gl/image.hpp"
+
+namespace es::ui {
+
+class FrameTarget {
+ public:
+  // samples is clamped to GL_MAX_SAMPLES; 1 means no multisampling.
+  FrameTarget(int width, int height, int samples = 4);
+  ~FrameTarget();
+  FrameTarget(const FrameTarget&) = delete;
+  FrameTarget& operator=(const FrameTarget&) = delete;
+
+  void resize(int width, int height);
+  // Binds the multisampled framebuffer, sets the viewport and clears to `rgba`.
+  void begin(float r = 1, float g = 1, float b = 1, float a = 1);
+  // Blits the multisampled buffer into the resolve texture.
+  void resolve();
+  // Reads the resolved texture back (call resolve() first), top row first.
+  Image read_pixels() const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+  unsigned texture() const { return resolve_texture_; }
+
+ private:
+  void create();
+  void destroy();
+
+  int width_ = 0, height_ = 0, samples_ = 1;
+  unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;
+  unsigned resolve_fbo_ = 0, resolve_texture_ = 0;
+};
+
+}  // namespace es::ui

@@ -1,0 +1,25 @@
+#pragma once
+// A GL context without a window, for export, figures, tests and benchmarks. Views draw into a
+// FrameTarget, so a backend only has to make a 3.3 core context current; a second backend
+// (e.g. EGL surfaceless, for Mesa >= 25.1 where OSMesa is gone) only adds a class here.
+#include <memory>
+#include <string>
+
+#include "ui/gl/gl_loader.hpp"
+
+namespace es::ui {
+
+class HeadlessContext {
+ public:
+  virtual ~HeadlessContext() = default;
+  virtual std::string backend() const = 0;  // e.g. "osmesa"
+  virtual void make_current() = 0;
+  // Information about the context (renderer string, version) after glad was loaded.
+  virtual const GlInfo& info() const = 0;
+};
+
+// Creates a context with an OpenGL 3.3 core profile, makes it current and loads glad from it.
+// backend: "osmesa" (the only one so far). Throws std::runtime_error with the reason.
+std::unique_ptr<HeadlessContext> make_headless_context(const std::string& backend = "osmesa");
+
+}  // namespace es::ui
