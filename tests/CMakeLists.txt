@@ -1,1 +1,24 @@
+# Tests by layer. Engine and session tests also run under sanitizers (tests/run_all.sh builds
+# this tree again with ES_SANITIZE=address,undefined and =thread and ES_ENGINE_ONLY=ON).
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
+if(ENGINE_TEST_SOURCES)
+  add_executable(es_engine_tests ${ENGINE_TEST_SOURCES})
+  target_link_libraries(es_engine_tests PRIVATE es_engine GTest::gtest_main)
+  target_compile_definitions(es_engine_tests PRIVATE ES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(es_engine_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS engine)
+endif()
+
+file(GLOB SESSION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/session/*_test.cpp)
+if(SESSION_TEST_SOURCES)
+  add_executable(es_session_tests ${SESSION_TEST_SOURCES})
+  target_link_libraries(es_session_tests PRIVATE es_engine GTest::gtest_main)
+  target_compile_definitions(es_session_tests PRIVATE ES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(es_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS session)
+endif()
+
+if(NOT ES_ENGINE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()

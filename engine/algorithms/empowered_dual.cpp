@@ -19,6 +19,15 @@ double log_sum_exp(const Vec& x, Vec* softmax) {
 
 }  // namespace
 
+double sample_kl(const Vec& w) {
+  const auto N = static_cast<double>(w.size());
+  double kl = 0;
+  for (Eigen::Index i = 0; i < w.size(); ++i) {
+    if (w[i] > 0) kl += w[i] * std::log(N * w[i]);
+  }
+  return kl;
+}
+
 EmpoweredDual::EmpoweredDual(Vec R, Mat phi, Mat grid_phi, double log_cell_volume, double epsilon,
                              double beta)
     : R_(std::move(R)), phi_(std::move(phi)), grid_phi_(std::move(grid_phi)),
@@ -59,9 +68,17 @@ DualEvaluation EmpoweredDual::evaluate(double eta, const Vec& mu, bool with_hess
       const Vec ac = a.array() - mean_a;
       ev.hessian(0, 0) = w.dot(ac.cwiseAbs2()) / eta;
       const Mat pc = phi_.rowwise() - Ew.transpose();
-      const Mat gc = grid_phi_.rowwise() - Eq.transpose();
-      ev.hessian.bottomRightCorner(K, K) = pc.transpose() * w.asDiagonal() * pc / eta +
-                                           gc.transpose() * ev.grid_density.asDiagonal() * gc / beta_;
+      // Cov_q(phi) = sum_c q_c phi_c phi_c^T - E_q E_q^T, through a reused C x K workspace:
+      // the grid is thousands of rows and a fresh temporary per evaluation costs more than the
+      // arithmetic.
+      grid_work_.resize(grid_phi_.rows(), K);
+      grid_work_.noalias() = (grid_phi_.array().colwise() * ev.grid_density.array().sqrt()).matrix();
+      Mat cov_q(K, K);
+      cov_q.setZero();
+      cov_q.selfadjointView<Eigen::Lower>().rankUpdate(grid_work_.transpose());
+      cov_q = cov_q.selfadjointView<Eigen::Lower>();
+      cov_q.noalias() -= Eq * Eq.transpose();
+      ev.hessian.bottomRightCorner(K, K) = pc.transpose() * w.asDiagonal() * pc / eta + cov_q / beta_;
       const Vec cross = -(pc.transpose() * w.cwiseProduct(ac)) / eta;
       ev.hessian.block(1, 0, K, 1) = cross;
       ev.hessian.block(0, 1, 1, K) = cross.transpose();
@@ -73,66 +90,112 @@ DualEvaluation EmpoweredDual::evaluate(double eta, const Vec& mu, bool with_hess
   return ev;
 }
 
+namespace {
+
+// REPS' eta for rewards r: g'(eta) = eps + log mean exp(r/eta) - E_w[r/eta] rises
+// monotonically from eps - log N (one sample takes all the weight) to eps (uniform weights), so
+// bisect on its sign in log eta. Robust where Newton is not (the curvature vanishes at both ends).
+double reps_eta(const Vec& r, double epsilon, double eta0, double eta_min, double eta_max) {
+  const double log_n = std::log(static_cast<double>(r.size()));
+  const double r_max = r.maxCoeff();
+  auto slope = [&](double eta) {
+    const Vec e = ((r.array() - r_max) / eta).exp();
+    const double s = e.sum();
+    const double mean_a = (e.array() * r.array()).sum() / s / eta;
+    return epsilon + r_max / eta + std::log(s) - log_n - mean_a;
+  };
+  double lo = eta_min, hi = eta_max;
+  if (std::isfinite(eta0) && eta0 > eta_min && eta0 < eta_max) {
+    // Bracket around the warm start: a few evaluations instead of sixty.
+    if (slope(eta0) > 0) {
+      double a = eta0;
+      while (a > eta_min && slope(a) > 0) a = std::max(a / 4, eta_min);
+      lo = a;
+      hi = std::min(a * 4, eta_max);
+    } else {
+      double b = eta0;
+      while (b < eta_max && slope(b) < 0) b = std::min(b * 4, eta_max);
+      hi = b;
+      lo = std::max(b / 4, eta_min);
+    }
+  }
+  if (slope(lo) >= 0) return lo;  // KL bound inactive even for one-hot weights
+  if (slope(hi) <= 0) return hi;
+  for (int i = 0; i < 200 && hi / lo > 1 + 1e-13; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (slope(mid) < 0 ? lo : hi) = mid;
+  }
+  return std::sqrt(lo * hi);
+}
+
+}  // namespace
+
 double EmpoweredDual::solve_reps_eta(double eta0) const {
-  EmpoweredDual reps(R_, epsilon_);
-  return reps.solve(eta0, Vec()).eta;
+  return reps_eta(R_, epsilon_, eta0, 1e-8 * reward_scale_, 1e8 * reward_scale_);
 }
 
 DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance, int max_iterations) const {
   const Eigen::Index K = phi_.cols();
-  // eta lives in (eta_min, eta_max): below eta_min the weights are one-hot to machine
-  // precision, above eta_max they are uniform; both bounds scale with the reward spread.
+  if (K == 0) {
+    const double eta = solve_reps_eta(eta0);
+    const DualEvaluation ev = evaluate(eta, Vec(), false);
+    DualSolution sol;
+    sol.eta = eta;
+    sol.mu = Vec();
+    sol.value = ev.value;
+    sol.weights = ev.weights;
+    sol.gradient_norm = std::abs(ev.gradient[0]);
+    sol.converged = true;  // bisection to machine precision (or the bound is inactive)
+    sol.sample_kl = sample_kl(sol.weights);
+    return sol;
+  }
+  // Profiled Newton: for every mu, eta is the exact minimiser of g(., mu) (a REPS problem on
+  // the rewards R + mu.phi, solved by bisection), and Newton runs on the convex function
+  // g~(mu) = min_eta g(eta, mu) with gradient dg/dmu (envelope theorem) and Hessian
+  //   d2g/dmu2 - d2g/dmu deta (d2g/deta2)^-1 d2g/deta dmu  (Schur complement).
+  // A joint Newton step in (eta, mu) can overshoot into the region where the weights are one-hot
+  // and the curvature in eta vanishes, and never come back; the profile stays on the KL bound.
   const double eta_min = 1e-8 * reward_scale_, eta_max = 1e8 * reward_scale_;
-  double eta = std::clamp(std::isfinite(eta0) && eta0 > 0 ? eta0 : reward_scale_, eta_min, eta_max);
   Vec mu = (mu0.size() == K) ? mu0 : Vec(Vec::Zero(K));
-
+  auto profile_eta = [&](const Vec& m, double warm) { return reps_eta(R_ + phi_ * m, epsilon_, warm, eta_min, eta_max); };
+  double eta = profile_eta(mu, eta0);
   DualEvaluation ev = evaluate(eta, mu);
   double lambda = 1e-8;  // Levenberg-Marquardt damping, relative to the Hessian's diagonal
   DualSolution sol;
   int it = 0;
   for (; it < max_iterations; ++it) {
-    // Convergence on the gradient in natural units: nats for eta, feature expectations for mu.
-    if (ev.gradient.lpNorm<Eigen::Infinity>() < tolerance) break;
-    if (eta <= eta_min * 1.0000001 && ev.gradient[0] > 0 &&
-        (K == 0 || ev.gradient.tail(K).lpNorm<Eigen::Infinity>() < tolerance)) {
-      break;  // the KL bound is inactive: all returns equal, or a single best sample
-    }
-    const Vec diag = ev.hessian.diagonal().cwiseMax(1e-300);
+    const Vec grad = ev.gradient.tail(K);
+    if (grad.lpNorm<Eigen::Infinity>() < tolerance) break;
+    Mat H = ev.hessian.bottomRightCorner(K, K);
+    const double h_ee = ev.hessian(0, 0);
+    if (h_ee > 0) H -= ev.hessian.block(1, 0, K, 1) * ev.hessian.block(0, 1, 1, K) / h_ee;
+    const Vec diag = H.diagonal().cwiseAbs().cwiseMax(1e-300);
     bool accepted = false;
-    for (int attempt = 0; attempt < 60; ++attempt) {
-      Mat H = ev.hessian;
-      H.diagonal() += lambda * diag + Vec::Constant(1 + K, 1e-300);
-      const Vec step = -H.ldlt().solve(ev.gradient);
-      if (!step.allFinite()) {
+    for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
+      Mat Hd = H;
+      Hd.diagonal() += lambda * diag;
+      const Vec step = -Hd.ldlt().solve(grad);
+      const double slope = grad.dot(step);
+      if (!step.allFinite() || !(slope < 0)) {
         lambda = std::max(lambda * 10, 1e-12);
         continue;
       }
-      // Backtracking keeps eta positive and requires a decrease of g.
       double t = 1.0;
       for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
-        const double eta_new = eta + t * step[0];
-        if (!(eta_new > eta_min) || eta_new > eta_max) continue;
-        const Vec mu_new = K ? Vec(mu + t * step.tail(K)) : mu;
-        DualEvaluation trial = evaluate(eta_new, mu_new);
-        if (std::isfinite(trial.value) && trial.value <= ev.value + 1e-4 * t * ev.gradient.dot(step)) {
-          eta = eta_new;
+        const Vec mu_new = mu + t * step;
+        const double eta_new = profile_eta(mu_new, eta);
+        const double value = evaluate(eta_new, mu_new, false).value;
+        if (std::isfinite(value) && value <= ev.value + 1e-4 * t * slope) {
           mu = mu_new;
-          ev = std::move(trial);
+          eta = eta_new;
+          ev = evaluate(eta, mu, true);
           accepted = true;
           break;
         }
       }
-      if (accepted) {
-        lambda = std::max(lambda * 0.1, 1e-12);
-        break;
-      }
-      lambda *= 10;
+      lambda = accepted ? std::max(lambda * 0.1, 1e-12) : lambda * 10;
     }
-    if (!accepted) {
-      // No descent possible at this precision: if eta is pinned at its lower bound, let it sit.
-      if (eta_min * 2 > eta) eta = eta_min;
-      break;
-    }
+    if (!accepted) break;  // no descent left at this precision
   }
   sol.eta = eta;
   sol.mu = mu;
@@ -142,12 +205,7 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
   sol.gradient_norm = ev.gradient.lpNorm<Eigen::Infinity>();
   sol.iterations = it;
   sol.converged = sol.gradient_norm < tolerance * 10;
-  const auto N = static_cast<double>(R_.size());
-  double kl = 0;
-  for (Eigen::Index i = 0; i < sol.weights.size(); ++i) {
-    if (sol.weights[i] > 0) kl += sol.weights[i] * std::log(N * sol.weights[i]);
-  }
-  sol.sample_kl = kl;
+  sol.sample_kl = sample_kl(sol.weights);
   return sol;
 }
 

@@ -41,6 +41,9 @@ struct DualSolution {
   double sample_kl = 0.0;  // KL(w || uniform) = sum w_i log(N w_i): the bound the dual enforces
 };
 
+// KL(w || uniform) = sum_i w_i log(N w_i) of normalised sample weights.
+double sample_kl(const Vec& w);
+
 class EmpoweredDual {
  public:
   // R: N rewards; phi: N x K sample features; grid_phi: C x K features at the quadrature points.
@@ -60,6 +63,7 @@ class EmpoweredDual {
   Mat phi_, grid_phi_;
   double log_cell_volume_ = 0.0, epsilon_ = 1.0, beta_ = 0.0;
   double reward_scale_ = 1.0;  // spread of R, for eta's bounds
+  mutable Mat grid_work_;      // workspace of evaluate(); a dual is used by one thread
 };
 
 }  // namespace es

@@ -40,6 +40,22 @@ OutcomeGrid EmpoweredUpdate::integration_grid(const Mat& outcomes, const Outcome
 
 Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
   report.algorithm = name();
+  if (!(s.beta > 0)) {
+    // beta = 0 is REPS exactly (the dual's outcome term is undefined there); no features are
+    // drawn, so the generator advances exactly as REPS' does.
+    EmpoweredDual reps(in.rewards, s.epsilon);
+    const DualSolution sol = reps.solve(eta_, Vec());
+    eta_ = sol.eta;
+    report.eta = sol.eta;
+    report.mu = Vec();
+    report.dual = sol.value;
+    report.dual_iterations = sol.iterations;
+    report.gradient_norm = sol.gradient_norm;
+    report.converged = sol.converged;
+    report.sample_kl = sol.sample_kl;
+    return fit_weighted_policy(in, sol.weights, report);
+  }
+
   const Eigen::Index N = in.theta.rows();
   Mat phi, grid_phi;
   double log_cell_volume = 0.0;
@@ -53,9 +69,16 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
     grid_phi = Mat::Identity(M, M);
     report.cells = M;
   } else {
-    const Mat o = clamp_to_domain(in.outcomes, in.space);
+    const OutcomeGrid grid = integration_grid(clamp_to_domain(in.outcomes, in.space), in.space, s);
+    // The midpoint rule only "sees" the domain up to the outermost cell centres. An outcome
+    // beyond them (on the border, or clamped there) has features no density on the grid can
+    // match, and the dual would run off to infinity; so outcomes are taken into that hull.
+    Mat o = in.outcomes;
+    const Vec half = (grid.hi - grid.lo) / (2.0 * grid.cells_per_axis);
+    for (Eigen::Index a = 0; a < o.cols(); ++a) {
+      o.col(a) = o.col(a).cwiseMax(grid.lo[a] + half[a]).cwiseMin(grid.hi[a] - half[a]);
+    }
     const RbfFeatures features = RbfFeatures::choose(o, s.features, in.rng);
-    const OutcomeGrid grid = integration_grid(o, in.space, s);
     phi = features.evaluate(o);
     grid_phi = features.evaluate(grid.points);
     log_cell_volume = grid.log_cell_volume;
@@ -66,24 +89,18 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
     report.cells = grid.cells_per_axis;
   }
 
-  if (!(s.beta > 0)) {
-    // beta = 0 is REPS exactly; the dual's outcome term is undefined there.
-    EmpoweredDual reps(in.rewards, s.epsilon);
-    const DualSolution sol = reps.solve(eta_, Vec());
-    eta_ = sol.eta;
-    report.eta = sol.eta;
-    report.mu = Vec::Zero(phi.cols());
-    report.dual = sol.value;
-    report.dual_iterations = sol.iterations;
-    report.gradient_norm = sol.gradient_norm;
-    report.converged = sol.converged;
-    report.sample_kl = sol.sample_kl;
-    return fit_weighted_policy(in, sol.weights, report);
-  }
-
   EmpoweredDual dual(in.rewards, phi, grid_phi, log_cell_volume, s.epsilon, s.beta);
   const double eta0 = dual.solve_reps_eta(eta_);
-  const DualSolution sol = dual.solve(eta0, Vec::Zero(phi.cols()));
+  DualSolution sol = dual.solve(eta0, Vec::Zero(phi.cols()));
+  if (!sol.converged && sol.gradient_norm > 1e-4) {
+    // Never let a failed solve drive the policy: take the REPS step for this iteration.
+    report.warnings.push_back("eq. 7 dual did not converge (gradient " + std::to_string(sol.gradient_norm) +
+                              "); REPS weights used for this iteration");
+    report.fallback = true;
+    EmpoweredDual reps(in.rewards, s.epsilon);
+    sol = reps.solve(eta0, Vec());
+    sol.mu = Vec::Zero(phi.cols());
+  }
   eta_ = sol.eta;
   report.eta = sol.eta;
   report.mu = sol.mu;
@@ -92,9 +109,6 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
   report.gradient_norm = sol.gradient_norm;
   report.converged = sol.converged;
   report.sample_kl = sol.sample_kl;
-  if (!sol.converged) {
-    report.warnings.push_back("eq. 7 dual stopped with gradient " + std::to_string(sol.gradient_norm));
-  }
   return fit_weighted_policy(in, sol.weights, report);
 }
 

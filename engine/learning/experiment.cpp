@@ -26,6 +26,17 @@ MeanStd mean_std(const std::vector<double>& v) {
 
 nlohmann::json mean_std_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
 
+// What the renderer needs for the learned outcome density p(o) ~ exp(-mu.phi(o)/beta).
+nlohmann::json last_update_json(const UpdateReport& u, double beta) {
+  return {{"algorithm", u.algorithm},
+          {"beta", beta},
+          {"eta", u.eta},
+          {"centers", to_json(u.centers)},
+          {"bandwidths", to_json(u.bandwidths)},
+          {"mu", to_json(u.mu)},
+          {"domain", {{"lo", to_json(u.domain_lo)}, {"hi", to_json(u.domain_hi)}, {"cells", u.cells}}}};
+}
+
 }  // namespace
 
 nlohmann::json dump_record(int trial, const ExperimentConfig& config, const IterationResult& it) {
@@ -50,6 +61,7 @@ nlohmann::json dump_record(int trial, const ExperimentConfig& config, const Iter
           {"sample_kl", u.sample_kl},
           {"dual_iterations", u.dual_iterations},
           {"dual_converged", u.converged},
+          {"warnings", u.warnings},
           {"dual_gradient_norm", u.gradient_norm},
           {"ess", u.ess},
           {"mean_old", to_json(it.policy_before.mean())},
@@ -84,6 +96,7 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const Experiment
         tr.theta = std::move(it.theta);
         tr.rewards = std::move(it.rewards);
         tr.outcomes = std::move(it.outcomes);
+        tr.last_update = it.report;
       }
       if (hooks.on_iteration) hooks.on_iteration();
     }
@@ -157,7 +170,8 @@ nlohmann::json samples_json(const ExperimentResult& r) {
                       {"outcome", to_json(tr.outcomes)},
                       {"reward", to_json(tr.rewards)},
                       {"policy_mean", to_json(tr.final_policy.mean())},
-                      {"policy_cov", to_json(tr.final_policy.cov())}});
+                      {"policy_cov", to_json(tr.final_policy.cov())},
+                      {"last_update", last_update_json(tr.last_update, r.config.update.beta)}});
   }
   return {{"outcome_space", r.outcome}, {"trials", trials}};
 }

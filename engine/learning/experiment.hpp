@@ -2,7 +2,8 @@
 // Runs the trials of one configuration and writes the run directory:
 //   summary.json  inputs, last-iteration mean/std across trials, wall time
 //   curves.csv    trial,iteration,policy_entropy,outcome_entropy,reward_mean,reward_std,kl,eta,ess
-//   samples.json  last iteration's parameters, outcomes and rewards per trial
+//   samples.json  last iteration's parameters, outcomes and rewards per trial, and the last
+//                 update's features and multipliers ("last_update")
 // and optionally one JSON line per policy update (--dump).
 #include <functional>
 #include <optional>
@@ -24,6 +25,9 @@ struct TrialResult {
   Mat outcomes;
   Gaussian final_policy;
   int warnings = 0;
+  // The last policy update's report (RBF centres, bandwidths, mu, eta, integration domain),
+  // written to samples.json as "last_update" so that the outcome density can be drawn.
+  UpdateReport last_update;
 };
 
 struct MeanStd {
