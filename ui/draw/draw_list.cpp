@@ -14,6 +14,15 @@ Eigen::Matrix4f pixel_transform(float w, float h) {
   return m;
 }
 
+Eigen::Matrix4f pixel_transform(const Rect& r) {
+  Eigen::Matrix4f m = pixel_transform(r.w, r.h);
+  m(0, 3) -= m(0, 0) * r.x;
+  m(1, 3) -= m(1, 1) * r.y;
+  return m;
+}
+
+Layer& DrawList::begin_overlay(const Rect& panel) { return begin_layer(pixel_transform(panel), panel, false); }
+
 Layer& DrawList::begin_layer(const Eigen::Matrix4f& transform, Rect viewport, bool depth_test) {
   Layer& l = layers_.emplace_back();
   l.transform = transform;

@@ -57,6 +57,8 @@ struct Layer {
 
 // Orthographic transform mapping pixels of a w x h viewport (y down) to clip space.
 Eigen::Matrix4f pixel_transform(float w, float h);
+// Maps frame pixels inside `r` to the clip space of a viewport covering `r`.
+Eigen::Matrix4f pixel_transform(const Rect& r);
 
 class DrawList {
  public:
@@ -64,6 +66,8 @@ class DrawList {
   Layer& begin_layer(const Eigen::Matrix4f& transform, Rect viewport = {}, bool depth_test = false);
   // A pixel-space layer over the whole frame (frame_w x frame_h).
   Layer& begin_overlay(float frame_w, float frame_h);
+  // A pixel-space layer (frame coordinates) clipped to `panel`.
+  Layer& begin_overlay(const Rect& panel);
   Layer& layer();
   const std::vector<Layer>& layers() const { return layers_; }
   void clear() { layers_.clear(); }

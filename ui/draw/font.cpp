@@ -12,8 +12,8 @@ namespace es::ui {
 namespace {
 // Sizes baked into the atlas; other sizes scale the nearest larger one.
 constexpr float kBakedSizes[] = {12.0f, 14.0f, 16.0f, 18.0f, 22.0f, 28.0f};
-// Basic Latin, Latin-1 and Greek (beta, mu, sigma in labels), plus a few symbols.
-const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2030, 0x2212, 0x2212, 0};
+// Basic Latin, Latin-1 and Greek (beta, mu, sigma in labels), dashes, arrows, minus.
+const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2030, 0x2190, 0x2193, 0x2212, 0x2212, 0};
 }  // namespace
 
 Font::Font() : atlas_(std::make_unique<ImFontAtlas>()) {

@@ -1,0 +1,50 @@
+#pragma once
+// A run directory written by `empowered run` (engine/learning/experiment.hpp), read back as
+// plain data for the views: summary, learning curves and the last iteration's samples.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/types.hpp"
+
+namespace es::ui {
+
+// The last policy update of a trial: what the outcome density p(o) ~ exp(-mu.phi(o)/beta) needs.
+struct LastUpdate {
+  std::string algorithm;
+  double beta = 0, eta = 0;
+  Mat centers;  // K x d
+  Vec bandwidths, mu;
+  Vec domain_lo, domain_hi;
+};
+
+struct TrialSamples {
+  int trial = 0, iteration = 0;
+  Mat theta, outcome;  // N x D, N x d
+  Vec reward;
+  std::optional<LastUpdate> update;  // absent in run directories from before it was written
+};
+
+struct RunData {
+  std::filesystem::path dir;
+  nlohmann::json config;  // summary.json's "config"
+  std::string task, algorithm, outcome_space;
+  double beta = 0;
+  std::uint64_t seed = 1;
+  std::vector<std::string> curve_columns;
+  std::vector<std::vector<double>> curve_rows;  // as in curves.csv
+  std::vector<TrialSamples> trials;
+
+  // "empowered, β = 1000" style label for legends.
+  std::string label() const;
+  int column(const std::string& name) const;  // -1 if absent
+  int last_iteration() const;
+};
+
+// Throws es::InputError naming the directory or file for anything missing or malformed.
+RunData load_run(const std::filesystem::path& dir);
+
+}  // namespace es::ui

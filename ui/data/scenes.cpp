@@ -1,0 +1,78 @@
+#include "ui/data/scenes.hpp"
+
+#include "engine/core/error.hpp"
+#include "engine/core/rng.hpp"
+#include "engine/tasks/task_registry.hpp"
+
+namespace es::ui {
+
+std::unique_ptr<Task> task_for_run(const RunData& run) {
+  return make_task(run.task, run.config.value("task_options", nlohmann::json::object()));
+}
+
+const TrialSamples& trial_samples(const RunData& run, int trial) {
+  for (const auto& t : run.trials) {
+    if (t.trial == trial) return t;
+  }
+  throw InputError("run " + run.dir.string() + " has no trial " + std::to_string(trial) + " (trials 0.." +
+                   std::to_string(run.trials.size() - 1) + ")");
+}
+
+std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sample) {
+  const std::uint64_t trial_seed = mix_seed(run.seed, static_cast<std::uint64_t>(trial));
+  return mix_seed(mix_seed(trial_seed, static_cast<std::uint64_t>(iteration)), static_cast<std::uint64_t>(sample));
+}
+
+namespace {
+template <class Trace>
+std::vector<Trace> simulate(const RunData& run, int trial, const char* view) {
+  const TrialSamples& ts = trial_samples(run, trial);
+  const auto task = task_for_run(run);
+  std::vector<Trace> traces;
+  for (Eigen::Index i = 0; i < ts.theta.rows(); ++i) {
+    const Rollout r = task->rollout(ts.theta.row(i).transpose(),
+                                    rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);
+    const Trace* t = std::get_if<Trace>(&r.trace);
+    if (!t) throw InputError(std::string("the ") + view + " view does not fit task '" + run.task + "'");
+    traces.push_back(*t);
+  }
+  return traces;
+}
+}  // namespace
+
+ReacherSceneData reacher_scene(const RunData& run, int trial) {
+  ReacherSceneData d;
+  d.samples = simulate<ReacherTrace>(run, trial, "reacher");
+  d.title = run.label() + ": final arm configurations, iteration " + std::to_string(trial_samples(run, trial).iteration);
+  return d;
+}
+
+TableTennisSceneData table_tennis_scene(const RunData& run, int trial) {
+  TableTennisSceneData d;
+  d.samples = simulate<TableTennisTrace>(run, trial, "table-tennis");
+  d.title = run.label() + ": ball paths, iteration " + std::to_string(trial_samples(run, trial).iteration);
+  return d;
+}
+
+OutcomeViewData outcome_data(const RunData& run, int trial) {
+  const TrialSamples& ts = trial_samples(run, trial);
+  const auto task = task_for_run(run);
+  OutcomeViewData d;
+  d.points = ts.outcome;
+  d.rewards = ts.reward;
+  d.update = ts.update;
+  for (const auto& s : task->outcome_spaces()) {
+    if (s.name != run.outcome_space) continue;
+    d.finite = s.finite;
+    d.class_labels = s.labels;
+    d.unit = s.finite ? "" : s.unit;
+    d.lo = s.lo;
+    d.hi = s.hi;
+    if (s.dim == 2) d.axis_names = {"x", "y"};
+    if (s.dim == 1) d.axis_names = {s.name};
+  }
+  d.title = run.label() + ": outcomes (" + run.outcome_space + "), iteration " + std::to_string(ts.iteration);
+  return d;
+}
+
+}  // namespace es::ui

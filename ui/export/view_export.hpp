@@ -1,0 +1,32 @@
+#pragma once
+// `empowered export`: one view of a run directory as a PNG.
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include "ui/data/run_data.hpp"
+#include "ui/draw/draw_list.hpp"
+#include "ui/export/offscreen_renderer.hpp"
+
+namespace es::ui {
+
+enum class ViewKind { kReacher, kTableTennis, kTableTop, kOutcomes, kCurves };
+
+// "reacher", "table-tennis", "table-top", "outcomes", "curves"; es::InputError lists them.
+ViewKind parse_view(const std::string& name);
+// "1280x720"; es::InputError for anything else or sizes outside 16..8192.
+std::pair<int, int> parse_size(const std::string& text);
+
+struct ExportRequest {
+  ViewKind view = ViewKind::kReacher;
+  int trial = 0;
+  int iteration = -1;  // -1: the last (the only one a run directory keeps samples of)
+  int width = 1280, height = 720;
+};
+
+// The view's draw list for a whole frame of the requested size.
+DrawList build_view(const RunData& run, const ExportRequest& request);
+void export_view(OffscreenRenderer& renderer, const RunData& run, const ExportRequest& request,
+                 const std::filesystem::path& out);
+
+}  // namespace es::ui

@@ -1,0 +1,253 @@
+#include "ui/views/outcome_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/outcomes/rbf_features.hpp"
+#include "ui/draw/plot.hpp"
+
+namespace es::ui {
+namespace {
+
+constexpr float kColorbarGap = 70;  // room right of a 2-D plot for the colour bar
+const Color kSample = colors::kWhite;
+const Color kCentre = Color::rgb(0xff2d2d);
+const Color kBar = Color::rgb(0x6baed6);
+
+bool has_density(const OutcomeViewData& d) {
+  if (!d.update || !(d.update->beta > 0) || d.update->mu.size() == 0) return false;
+  // Finite spaces use one indicator feature per class, continuous ones RBF centres.
+  return d.finite ? d.update->mu.size() == static_cast<Eigen::Index>(d.class_labels.size())
+                  : d.update->centers.rows() == d.update->mu.size();
+}
+
+std::string axis_label(const OutcomeViewData& d, std::size_t i) {
+  std::string s = i < d.axis_names.size() ? d.axis_names[i] : "o";
+  return d.unit.empty() ? s : s + " [" + d.unit + "]";
+}
+
+void draw_heatmap(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam) {
+  const int n = 140;
+  const Eigen::Vector2d lo = cam.lo(), hi = cam.hi();
+  Mat grid(n * n, 2);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      grid(j * n + i, 0) = lo.x() + (i + 0.5) * (hi.x() - lo.x()) / n;
+      grid(j * n + i, 1) = lo.y() + (j + 0.5) * (hi.y() - lo.y()) / n;
+    }
+  }
+  const Vec logp = outcome_log_density(*d.update, grid);
+  const double top = logp.maxCoeff();
+  const double wx = (hi.x() - lo.x()) / n, wy = (hi.y() - lo.y()) / n;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const double p = std::exp(logp[j * n + i] - top);  // relative to the maximum
+      const float x0 = static_cast<float>(lo.x() + i * wx), y0 = static_cast<float>(lo.y() + j * wy);
+      dl.rect_filled(x0, y0, x0 + static_cast<float>(wx), y0 + static_cast<float>(wy), viridis(p));
+    }
+  }
+}
+
+void draw_2d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const Rect& panel, const Font& font) {
+  dl.begin_overlay(panel);
+  const bool density = has_density(d);
+  if (!density) draw_grid(dl, cam);
+  dl.begin_layer(cam.transform(), cam.viewport);
+  if (density) draw_heatmap(dl, d, cam);
+  if (d.lo.size() == 2 && d.hi.size() == 2) {
+    // The bounded outcome domain of the task.
+    dl.rect_outline(static_cast<float>(d.lo.x()), static_cast<float>(d.lo.y()), static_cast<float>(d.hi.x()),
+                    static_cast<float>(d.hi.y()), density ? colors::kWhite.with_alpha(160) : colors::kAxis, 1.5f);
+  }
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    dl.point(Eigen::Vector3f(static_cast<float>(d.points(i, 0)), static_cast<float>(d.points(i, 1)), 0),
+             density ? kSample : Color::rgb(0x1f77b4), 7.0f, colors::kBlack);
+  }
+  if (d.update) {
+    const Mat& c = d.update->centers;
+    const float px = static_cast<float>(1.0 / cam.pixels_per_unit.x()), py = static_cast<float>(1.0 / cam.pixels_per_unit.y());
+    for (Eigen::Index k = 0; k < c.rows() && c.cols() == 2; ++k) {
+      const float x = static_cast<float>(c(k, 0)), y = static_cast<float>(c(k, 1));
+      dl.line(Eigen::Vector3f(x - 6 * px, y - 6 * py, 0), Eigen::Vector3f(x + 6 * px, y + 6 * py, 0), kCentre, 2.5f);
+      dl.line(Eigen::Vector3f(x - 6 * px, y + 6 * py, 0), Eigen::Vector3f(x + 6 * px, y - 6 * py, 0), kCentre, 2.5f);
+    }
+  }
+  dl.begin_overlay(panel);
+  draw_axes(dl, font, cam, {axis_label(d, 0), axis_label(d, 1), d.title});
+  std::vector<LegendEntry> legend = {
+      {LegendEntry::Kind::kPoint, "outcomes of the samples", density ? kSample : Color::rgb(0x1f77b4), colors::kBlack}};
+  if (d.update && d.update->centers.rows() > 0) {
+    legend.push_back({LegendEntry::Kind::kLine, "feature centres", kCentre});
+  }
+  draw_legend(dl, font, cam.viewport, legend, 0);
+  if (density) {
+    const Rect& a = cam.viewport;
+    draw_colorbar(dl, font, Rect{a.right() + 18, a.y + 24, 16, a.h - 24}, 0.0, 1.0, "p(o)/max", viridis);
+  }
+}
+
+// Histogram of 1-D outcomes (or class counts), with the learned density scaled to the counts.
+void draw_1d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const Rect& panel, const Font& font,
+             const std::vector<double>& edges, const std::vector<double>& counts) {
+  dl.begin_overlay(panel);
+  draw_grid(dl, cam);
+  dl.begin_layer(cam.transform(), cam.viewport);
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    if (counts[b] <= 0) continue;
+    const double w = edges[b + 1] - edges[b];
+    const float x0 = static_cast<float>(edges[b] + (d.finite ? 0.1 * w : 0.0));
+    const float x1 = static_cast<float>(edges[b + 1] - (d.finite ? 0.1 * w : 0.0));
+    dl.rect_filled(x0, 0, x1, static_cast<float>(counts[b]), kBar);
+    dl.rect_outline(x0, 0, x1, static_cast<float>(counts[b]), Color::rgb(0x2171b5), 1.0f);
+  }
+  const bool density = has_density(d);
+  if (density) {
+    // Scale the normalised density so that its area equals the number of samples.
+    const double n = static_cast<double>(d.points.rows());
+    if (d.finite) {
+      Mat classes(static_cast<Eigen::Index>(counts.size()), 1);
+      for (Eigen::Index c = 0; c < classes.rows(); ++c) classes(c, 0) = static_cast<double>(c);
+      const Vec logp = outcome_log_density(*d.update, classes);
+      const Vec p = (logp.array() - logp.maxCoeff()).exp();
+      const double z = p.sum();
+      for (Eigen::Index c = 0; c < classes.rows(); ++c) {
+        dl.point(Eigen::Vector3f(static_cast<float>(c), static_cast<float>(n * p[c] / z), 0), kCentre, 9.0f,
+                 colors::kBlack);
+      }
+    } else {
+      const int m = 300;
+      const double lo = edges.front(), hi = edges.back();
+      Mat xs(m, 1);
+      for (int i = 0; i < m; ++i) xs(i, 0) = lo + (i + 0.5) * (hi - lo) / m;
+      const Vec logp = outcome_log_density(*d.update, xs);
+      const Vec p = (logp.array() - logp.maxCoeff()).exp();
+      const double z = p.sum() * (hi - lo) / m;
+      const double bin = edges[1] - edges[0];
+      std::vector<Eigen::Vector3f> curve;
+      for (int i = 0; i < m; ++i) {
+        curve.emplace_back(static_cast<float>(xs(i, 0)), static_cast<float>(n * bin * p[i] / z), 0.0f);
+      }
+      dl.polyline(curve, kCentre, 2.5f);
+    }
+  }
+  if (d.update && !d.finite) {
+    const float py = static_cast<float>(1.0 / cam.pixels_per_unit.y());
+    for (Eigen::Index k = 0; k < d.update->centers.rows(); ++k) {
+      const float x = static_cast<float>(d.update->centers(k, 0));
+      dl.line(Eigen::Vector3f(x, 0, 0), Eigen::Vector3f(x, 10 * py, 0), Color::rgb(0x202020), 2.0f);
+    }
+  }
+  dl.begin_overlay(panel);
+  AxesLabels labels{d.finite ? "" : axis_label(d, 0), "samples", d.title, !d.finite};
+  draw_axes(dl, font, cam, labels);
+  if (d.finite) {
+    const Rect& a = cam.viewport;
+    for (std::size_t c = 0; c < d.class_labels.size(); ++c) {
+      const float x = cam.to_pixel({static_cast<double>(c), 0}).x();
+      font.draw(dl, {x, a.bottom() + 8}, d.class_labels[c], {.size = 14, .align_x = 0.5f});
+    }
+  }
+  std::vector<LegendEntry> legend = {{LegendEntry::Kind::kBox, d.finite ? "samples per class" : "samples per bin", kBar}};
+  if (density) {
+    legend.push_back({d.finite ? LegendEntry::Kind::kPoint : LegendEntry::Kind::kLine, "learned density p(o) (scaled)",
+                      kCentre, colors::kBlack});
+  }
+  if (d.update && !d.finite && d.update->centers.rows() > 0) {
+    legend.push_back({LegendEntry::Kind::kLine, "feature centres", Color::rgb(0x202020)});
+  }
+  draw_legend(dl, font, cam.viewport, legend, 1);
+}
+
+struct Histogram {
+  std::vector<double> edges, counts;
+};
+
+Histogram histogram(const OutcomeViewData& d) {
+  Histogram h;
+  if (d.finite) {
+    const int classes = std::max<int>(static_cast<int>(d.class_labels.size()),
+                                      d.points.rows() ? static_cast<int>(d.points.col(0).maxCoeff()) + 1 : 1);
+    for (int c = 0; c <= classes; ++c) h.edges.push_back(c - 0.5);
+    h.counts.assign(static_cast<std::size_t>(classes), 0.0);
+    for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+      const int c = static_cast<int>(std::lround(d.points(i, 0)));
+      if (c >= 0 && c < classes) h.counts[static_cast<std::size_t>(c)] += 1;
+    }
+    return h;
+  }
+  double lo = d.lo.size() ? d.lo[0] : d.points.col(0).minCoeff();
+  double hi = d.hi.size() ? d.hi[0] : d.points.col(0).maxCoeff();
+  if (d.points.rows()) {
+    lo = std::min(lo, d.points.col(0).minCoeff());
+    hi = std::max(hi, d.points.col(0).maxCoeff());
+  }
+  if (!(hi > lo)) hi = lo + 1;
+  const int bins = 30;
+  for (int b = 0; b <= bins; ++b) h.edges.push_back(lo + (hi - lo) * b / bins);
+  h.counts.assign(bins, 0.0);
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    const int b = std::clamp(static_cast<int>((d.points(i, 0) - lo) / (hi - lo) * bins), 0, bins - 1);
+    h.counts[static_cast<std::size_t>(b)] += 1;
+  }
+  return h;
+}
+
+}  // namespace
+
+Vec outcome_log_density(const LastUpdate& u, const Mat& points) {
+  if (!(u.beta > 0) || u.mu.size() == 0) return Vec();
+  if (u.centers.rows() == u.mu.size() && u.centers.cols() == points.cols()) {
+    const RbfFeatures phi(u.centers, u.bandwidths);
+    return -(phi.evaluate(points) * u.mu) / u.beta;
+  }
+  // Finite spaces use indicator features: phi_c(o) = [o == c].
+  Vec out(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const auto c = static_cast<Eigen::Index>(std::lround(points(i, 0)));
+    out[i] = (c >= 0 && c < u.mu.size()) ? -u.mu[c] / u.beta : -1e300;
+  }
+  return out;
+}
+
+Camera2D OutcomeView::default_camera(const OutcomeViewData& d, const Rect& panel) {
+  if (d.finite || d.points.cols() == 1) {
+    const Histogram h = histogram(d);
+    double top = std::max(1.0, *std::max_element(h.counts.begin(), h.counts.end()));
+    if (has_density(d) && !d.finite) {
+      // Make room for the peak of the scaled density curve drawn in draw_1d.
+      const int m = 300;
+      const double lo = h.edges.front(), hi = h.edges.back();
+      Mat xs(m, 1);
+      for (int i = 0; i < m; ++i) xs(i, 0) = lo + (i + 0.5) * (hi - lo) / m;
+      const Vec logp = outcome_log_density(*d.update, xs);
+      const Vec p = (logp.array() - logp.maxCoeff()).exp();
+      const double z = p.sum() * (hi - lo) / m;
+      top = std::max(top, static_cast<double>(d.points.rows()) * (h.edges[1] - h.edges[0]) / z);
+    }
+    top *= 1.25;
+    return Camera2D::fit(plot_area(panel), {h.edges.front(), 0.0}, {h.edges.back(), top}, false);
+  }
+  Eigen::Vector2d lo(0, 0), hi(1, 1);
+  if (d.lo.size() == 2 && d.hi.size() == 2) {
+    lo = d.lo;
+    hi = d.hi;
+  } else if (d.points.rows()) {
+    lo = d.points.colwise().minCoeff().transpose();
+    hi = d.points.colwise().maxCoeff().transpose();
+  }
+  Rect area = plot_area(panel);
+  if (has_density(d)) area.w -= kColorbarGap;
+  return Camera2D::fit(area, lo, hi, true);
+}
+
+void OutcomeView::draw(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const Rect& panel,
+                       const Font& font) {
+  if (d.finite || d.points.cols() == 1) {
+    const Histogram h = histogram(d);
+    draw_1d(dl, d, cam, panel, font, h.edges, h.counts);
+  } else {
+    draw_2d(dl, d, cam, panel, font);
+  }
+}
+
+}  // namespace es::ui
