@@ -93,39 +93,38 @@ DualEvaluation EmpoweredDual::evaluate(double eta, const Vec& mu, bool with_hess
 namespace {
 
 // REPS' eta for rewards r: g'(eta) = eps + log mean exp(r/eta) - E_w[r/eta] rises
-// monotonically from eps - log N (one sample takes all the weight) to eps (uniform weights), so
-// bisect on its sign in log eta. Robust where Newton is not (the curvature vanishes at both ends).
+// monotonically from eps - log N (one sample takes all the weight) to eps (uniform weights), with
+// g''(eta) = Var_w(r/eta) / eta. Newton on g' inside a bracket that shrinks every step, falling
+// back to bisection in log eta whenever Newton would leave it: robust at both ends, where the
+// curvature vanishes, and a handful of steps in between.
 double reps_eta(const Vec& r, double epsilon, double eta0, double eta_min, double eta_max) {
   const double log_n = std::log(static_cast<double>(r.size()));
   const double r_max = r.maxCoeff();
-  auto slope = [&](double eta) {
-    const Vec e = ((r.array() - r_max) / eta).exp();
+  Vec e(r.size());
+  auto slope = [&](double eta, double* curvature) {
+    e = ((r.array() - r_max) / eta).exp();
     const double s = e.sum();
     const double mean_a = (e.array() * r.array()).sum() / s / eta;
+    if (curvature) {
+      const double mean_a2 = (e.array() * r.array().square()).sum() / s / (eta * eta);
+      *curvature = std::max(mean_a2 - mean_a * mean_a, 0.0) / eta;
+    }
     return epsilon + r_max / eta + std::log(s) - log_n - mean_a;
   };
   double lo = eta_min, hi = eta_max;
-  if (std::isfinite(eta0) && eta0 > eta_min && eta0 < eta_max) {
-    // Bracket around the warm start: a few evaluations instead of sixty.
-    if (slope(eta0) > 0) {
-      double a = eta0;
-      while (a > eta_min && slope(a) > 0) a = std::max(a / 4, eta_min);
-      lo = a;
-      hi = std::min(a * 4, eta_max);
-    } else {
-      double b = eta0;
-      while (b < eta_max && slope(b) < 0) b = std::min(b * 4, eta_max);
-      hi = b;
-      lo = std::max(b / 4, eta_min);
-    }
+  if (slope(lo, nullptr) >= 0) return lo;  // KL bound inactive even for one-hot weights
+  if (slope(hi, nullptr) <= 0) return hi;
+  double eta = (std::isfinite(eta0) && eta0 > lo && eta0 < hi) ? eta0 : std::sqrt(lo * hi);
+  for (int i = 0; i < 200; ++i) {
+    double curvature = 0;
+    const double g = slope(eta, &curvature);
+    if (std::abs(g) < 1e-13) break;
+    (g < 0 ? lo : hi) = eta;
+    if (hi / lo < 1 + 1e-14) break;
+    const double newton = curvature > 0 ? eta - g / curvature : -1.0;
+    eta = (newton > lo && newton < hi) ? newton : std::sqrt(lo * hi);
   }
-  if (slope(lo) >= 0) return lo;  // KL bound inactive even for one-hot weights
-  if (slope(hi) <= 0) return hi;
-  for (int i = 0; i < 200 && hi / lo > 1 + 1e-13; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    (slope(mid) < 0 ? lo : hi) = mid;
-  }
-  return std::sqrt(lo * hi);
+  return eta;
 }
 
 }  // namespace
@@ -171,6 +170,7 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
     if (h_ee > 0) H -= ev.hessian.block(1, 0, K, 1) * ev.hessian.block(0, 1, 1, K) / h_ee;
     const Vec diag = H.diagonal().cwiseAbs().cwiseMax(1e-300);
     bool accepted = false;
+    double accepted_t = 0.0;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
       Mat Hd = H;
       Hd.diagonal() += lambda * diag;
@@ -181,19 +181,30 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
         continue;
       }
       double t = 1.0;
+      accepted_t = 0.0;
       for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
         const Vec mu_new = mu + t * step;
         const double eta_new = profile_eta(mu_new, eta);
         const double value = evaluate(eta_new, mu_new, false).value;
+        ++sol.line_search_evaluations;
         if (std::isfinite(value) && value <= ev.value + 1e-4 * t * slope) {
           mu = mu_new;
           eta = eta_new;
           ev = evaluate(eta, mu, true);
           accepted = true;
+          accepted_t = t;
           break;
         }
       }
-      lambda = accepted ? std::max(lambda * 0.1, 1e-12) : lambda * 10;
+      // Trust-region-like damping: a step that had to be cut hard means the quadratic model is
+      // poor at this scale (the dual is exponential in mu), so damp the next one more.
+      if (!accepted) {
+        lambda *= 10;
+      } else if (accepted_t == 1.0) {
+        lambda = std::max(lambda * 0.1, 1e-12);
+      } else if (accepted_t < 0.1) {
+        lambda = std::max(lambda, 1e-6) * 10;
+      }
     }
     if (!accepted) break;  // no descent left at this precision
   }

@@ -37,6 +37,7 @@ struct DualSolution {
   Vec grid_density;  // q_c
   double gradient_norm = 0.0;
   int iterations = 0;
+  int line_search_evaluations = 0;
   bool converged = false;
   double sample_kl = 0.0;  // KL(w || uniform) = sum w_i log(N w_i): the bound the dual enforces
 };

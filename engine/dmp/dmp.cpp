@@ -23,6 +23,17 @@ Dmp::Dmp(DmpConfig config) : config_(config) {
                                                  : centers_[i - 1] - centers_[i]);
     widths_[i] = 1.0 / (gap * gap);
   }
+  if (config_.tabulate_steps > 0) {
+    // Same recurrence as the integrator, so the table reproduces it bit for bit.
+    const int points = config_.tabulate_steps * config_.substeps + 1;
+    const double h = config_.dt / config_.substeps;
+    table_.resize(points, n);
+    double x = 1.0;
+    for (int i = 0; i < points; ++i) {
+      table_.row(i) = forcing_features(x).transpose();
+      x += h * (-alpha_x() * x / config_.tau);
+    }
+  }
 }
 
 Vec Dmp::forcing_features(double x) const {
@@ -49,25 +60,58 @@ JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) c
   out.velocity.resize(steps + 1, J);
   out.acceleration.resize(steps + 1, J);
 
-  Vec y = y0, z = Vec::Zero(J);
+  // Allocation-free inner loop: this runs for every rollout of every iteration.
+  const int B = config_.basis;
+  Vec y = y0, z = Vec::Zero(J), f(J), zd(J), psi(B);
   double x = 1.0, t = 0.0;
-  auto zdot = [&](double tt, double xx, const Vec& yy, const Vec& zz) {
-    const Vec gm = p.goal - gdot * (T - tt);
-    const Vec f = (p.weights * forcing_features(xx)).cwiseProduct(scale);
-    return Vec((az * (bz * (gm - yy) + tau * gdot - zz) + f) / tau);
+  const bool tabulated = table_.rows() == static_cast<Eigen::Index>(steps) * config_.substeps + 1;
+  int point = 0;  // integration point index into table_
+  auto forcing = [&](double xx) {
+    if (tabulated) {
+      for (int j = 0; j < J; ++j) {
+        double acc = 0.0;
+        for (int b = 0; b < B; ++b) acc += p.weights(j, b) * table_(point, b);
+        f[j] = acc * scale[j];
+      }
+      return;
+    }
+    double sum = 0.0;
+    for (int b = 0; b < B; ++b) {
+      psi[b] = std::exp(-widths_[b] * (xx - centers_[b]) * (xx - centers_[b]));
+      sum += psi[b];
+    }
+    const double norm = sum > 1e-300 ? xx / sum : 0.0;
+    for (int j = 0; j < J; ++j) {
+      double acc = 0.0;
+      for (int b = 0; b < B; ++b) acc += p.weights(j, b) * psi[b];
+      f[j] = acc * norm * scale[j];
+    }
+  };
+  auto zdot = [&](double tt, double xx) {
+    forcing(xx);
+    for (int j = 0; j < J; ++j) {
+      const double gm = p.goal[j] - gdot[j] * (T - tt);
+      zd[j] = (az * (bz * (gm - y[j]) + tau * gdot[j] - z[j]) + f[j]) / tau;
+    }
   };
   for (int k = 0; k <= steps; ++k) {
-    const Vec zd = zdot(t, x, y, z);
-    out.position.row(k) = y.transpose();
-    out.velocity.row(k) = (z / tau).transpose();
-    out.acceleration.row(k) = (zd / tau).transpose();
+    zdot(t, x);
+    for (int j = 0; j < J; ++j) {
+      out.position(k, j) = y[j];
+      out.velocity(k, j) = z[j] / tau;
+      out.acceleration(k, j) = zd[j] / tau;
+    }
     if (k == steps) break;
     for (int s = 0; s < config_.substeps; ++s) {
+      if (s > 0) zdot(t, x);
       // Semi-implicit Euler: velocity first, then position with the new velocity.
-      z += h * zdot(t, x, y, z);
-      y += h * z / tau;
+      for (int j = 0; j < J; ++j) {
+        z[j] += h * zd[j];
+        y[j] += h * z[j] / tau;
+      }
       x += h * (-ax * x / tau);
       t += h;
+      ++point;
     }
   }
   return out;

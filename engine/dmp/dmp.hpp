@@ -25,6 +25,9 @@ struct DmpConfig {
   int substeps = 10;       // Euler substeps per output sample
   double alpha_z = 25.0;
   ForcingScale scale = ForcingScale::kAmplitude;
+  // If > 0, the normalised basis activations of every integration point of a rollout of this
+  // many output samples are tabulated once (they depend on time only, not on the parameters).
+  int tabulate_steps = 0;
 };
 
 // One joint-space trajectory sampled at t_k = k dt, k = 0..steps.
@@ -68,6 +71,7 @@ class Dmp {
   DmpConfig config_;
   Vec centers_;  // in phase x
   Vec widths_;   // h_i
+  Mat table_;    // (steps * substeps + 1) x basis: psi(x) x / sum psi(x) per integration point
 };
 
 }  // namespace es

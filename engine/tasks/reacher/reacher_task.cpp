@@ -125,7 +125,8 @@ ReacherTask::ReacherTask(ReacherOptions options)
                      .alpha_z = 25.0,
                      // The start is stretched straight up, so most goals equal their start
                      // angle and Ijspeert's (g - y0) scaling would switch the weights off.
-                     .scale = ForcingScale::kUnit}) {
+                     .scale = ForcingScale::kUnit,
+                     .tabulate_steps = options_.steps}) {
   if (options_.initial_goal.size() == 0) options_.initial_goal = Vec::Zero(options_.links);
   start_ = Vec::Zero(options_.links);
   start_[0] = std::numbers::pi / 2;
@@ -217,17 +218,24 @@ Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep
   }
   const JointTrajectory traj = joint_trajectory(theta);
 
-  // Link poses (centre, absolute angle) at every step, from the joint trajectory.
-  auto link_pose = [&](int k, int link, b2Vec2& centre, float& angle) {
-    double a = 0.0;
-    Eigen::Vector2d base = Eigen::Vector2d::Zero();
-    for (int j = 0; j <= link; ++j) {
+  // Link poses (centre, absolute angle) at every step, from the joint trajectory, computed once.
+  const int S = static_cast<int>(traj.position.rows());
+  Mat abs_angle(S, J), cx(S, J), cy(S, J);
+  for (int k = 0; k < S; ++k) {
+    double a = 0.0, bx = 0.0, by = 0.0;
+    for (int j = 0; j < J; ++j) {
       a += traj.position(k, j);
-      if (j < link) base += L * Eigen::Vector2d(std::cos(a), std::sin(a));
+      const double c = std::cos(a), s = std::sin(a);
+      abs_angle(k, j) = a;
+      cx(k, j) = bx + 0.5 * L * c;
+      cy(k, j) = by + 0.5 * L * s;
+      bx += L * c;
+      by += L * s;
     }
-    const Eigen::Vector2d c = base + 0.5 * L * Eigen::Vector2d(std::cos(a), std::sin(a));
-    centre.Set(static_cast<float>(c.x()), static_cast<float>(c.y()));
-    angle = static_cast<float>(a);
+  }
+  auto link_pose = [&](int k, int link, b2Vec2& centre, float& angle) {
+    centre.Set(static_cast<float>(cx(k, link)), static_cast<float>(cy(k, link)));
+    angle = static_cast<float>(abs_angle(k, link));
   };
 
   b2World world(b2Vec2(0.0f, 0.0f));

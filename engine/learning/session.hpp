@@ -1,0 +1,101 @@
+#pragma once
+// A learning session for the interactive app, after MuJoCo's `simulate`: a learner thread, the
+// UI thread, and ONE mutex between them. That mutex guards exactly two things:
+//   - `PendingCommands`, written by the UI (beta, epsilon, outcome space, algorithm, pause,
+//     step, reset, ...) and applied by the learner thread at a safe point, between iterations;
+//   - a shared_ptr to the latest immutable `Snapshot`, replaced by the learner thread after each
+//     iteration and copied (the pointer only) by the UI, which then reads it without any lock.
+// Nothing else is shared: the Learner, the task and the thread pool belong to the learner thread.
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/learning/experiment_config.hpp"
+#include "engine/learning/learner.hpp"
+
+namespace es {
+
+struct Snapshot {
+  ExperimentConfig config;  // as in force for this iteration
+  std::string outcome;      // resolved outcome space name
+  OutcomeSpace space;
+  int iteration = 0;  // number of completed iterations
+  bool paused = false;
+  Gaussian policy;                        // after the update
+  std::shared_ptr<const Task> task;       // the task the rollouts came from
+  std::optional<IterationResult> last;    // samples, rollouts (with traces), update report
+  std::vector<IterationMetrics> history;  // one entry per completed iteration
+  std::vector<std::string> messages;      // warnings of the last iteration and command errors
+};
+
+struct PendingCommands {
+  std::optional<double> beta, epsilon, alpha;
+  std::optional<std::string> outcome, algorithm;
+  std::optional<int> samples;
+  std::optional<nlohmann::json> task_options;
+  std::optional<bool> paused;
+  std::optional<double> max_iterations_per_second;  // 0 = as fast as possible
+  std::optional<std::uint64_t> seed;                // with reset
+  int steps = 0;       // single steps requested while paused
+  bool reset = false;  // back to the initial policy (new seed if given)
+  bool empty() const;
+};
+
+class LearningSession {
+ public:
+  explicit LearningSession(ExperimentConfig config, bool start_paused = false);
+  ~LearningSession();
+  LearningSession(const LearningSession&) = delete;
+  LearningSession& operator=(const LearningSession&) = delete;
+
+  // The latest snapshot; never null. Cheap: copies a pointer under the lock.
+  std::shared_ptr<const Snapshot> snapshot() const;
+
+  // Commands: recorded under the lock, applied before the next iteration.
+  void set_beta(double beta);
+  void set_epsilon(double epsilon);
+  void set_outcome(const std::string& name);
+  void set_algorithm(const std::string& name);
+  void set_samples(int samples);
+  void set_task_options(const nlohmann::json& options);
+  void set_paused(bool paused);
+  void set_rate_limit(double iterations_per_second);
+  void step();
+  void reset(std::optional<std::uint64_t> seed = std::nullopt);
+
+  // Waits until at least n iterations are complete (tests, headless use).
+  bool wait_for_iteration(int n, std::chrono::milliseconds timeout) const;
+
+ private:
+  void run();
+  template <class F>
+  void command(F&& f);
+  // Learner-thread only.
+  void apply(PendingCommands& c, std::vector<std::string>& messages);
+  void rebuild_learner();
+  void publish(std::optional<IterationResult> last, std::vector<std::string> messages);
+
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  PendingCommands pending_;                  // guarded by mutex_
+  std::shared_ptr<const Snapshot> current_;  // guarded by mutex_
+  bool quit_ = false;                        // guarded by mutex_
+
+  // Owned by the learner thread after construction.
+  ExperimentConfig config_;
+  std::string outcome_;
+  bool paused_ = false;
+  double max_rate_ = 0.0;
+  std::shared_ptr<const Task> task_;
+  std::unique_ptr<Learner> learner_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<IterationMetrics> history_;
+  std::thread thread_;
+};
+
+}  // namespace es

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The whole test suite: installs what is missing, then
+#   1. Release build of everything, all CTest tests (engine, session, UI goldens, app);
+#   2. engine tests under AddressSanitizer + UndefinedBehaviorSanitizer;
+#   3. the learning session's tests under ThreadSanitizer.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+jobs="${JOBS:-$(nproc)}"
+"$root/app/scripts/install_deps.sh"
+
+echo "== Release build and tests"
+cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build "$root/build" -j "$jobs"
+ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+
+echo "== engine tests under ASan + UBSan"
+cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DES_ENGINE_ONLY=ON -DES_SANITIZE=address,undefined
+cmake --build "$root/build-asan" -j "$jobs" --target es_engine_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L engine
+
+echo "== session tests under TSan"
+cmake -S "$root" -B "$root/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DES_ENGINE_ONLY=ON -DES_SANITIZE=thread
+cmake --build "$root/build-tsan" -j "$jobs" --target es_session_tests
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  ctest --test-dir "$root/build-tsan" --output-on-failure -j "$jobs" -L session
