@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
   es::app::add_run_command(app);
   es::app::add_table_command(app);
   es::app::add_bench_command(app);
+  es::app::add_export_command(app);
+  es::app::add_figures_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

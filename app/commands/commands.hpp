@@ -6,4 +6,6 @@ namespace es::app {
 void add_run_command(CLI::App& app);
 void add_table_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_export_command(CLI::App& app);   // export_command.cpp
+void add_figures_command(CLI::App& app);  // figures_command.cpp
 }  // namespace es::app

@@ -17,8 +17,11 @@ OffscreenRenderer::~OffscreenRenderer() {
 }
 
 void OffscreenRenderer::draw(const DrawList& dl, int width, int height, Color background) {
-  if (!target_) {
-    target_ = std::make_unique<FrameTarget>(width, height, samples_);
+  bool three_d = false;
+  for (const Layer& l : dl.layers()) three_d = three_d || l.depth_test;
+  const int samples = three_d ? samples_ : 1;
+  if (!target_ || (target_->samples() > 1) != (samples > 1)) {
+    target_ = std::make_unique<FrameTarget>(width, height, samples);
   } else {
     target_->resize(width, height);
   }
@@ -32,6 +35,8 @@ Image OffscreenRenderer::read_back() {
   Image img = target_->read_pixels();
   return img;
 }
+
+void OffscreenRenderer::finish() { glFinish(); }
 
 Image OffscreenRenderer::render(const DrawList& dl, int width, int height, Color background) {
   draw(dl, width, height, background);

@@ -14,12 +14,16 @@ namespace es::ui {
 
 class OffscreenRenderer {
  public:
+  // `samples` applies to draw lists with 3-D (depth-tested) layers, whose triangle edges need
+  // multisampling; 2-D figures are drawn with one sample since their shaders antialias.
   explicit OffscreenRenderer(int samples = 4, const std::string& backend = "osmesa");
   ~OffscreenRenderer();
 
   // Draws without reading back (for timing); the result stays in target().
   void draw(const DrawList& dl, int width, int height, Color background = colors::kWhite);
   Image read_back();
+  // Waits until the GPU (llvmpipe) has finished all drawing, for timings.
+  void finish();
   Image render(const DrawList& dl, int width, int height, Color background = colors::kWhite);
 
   const GlInfo& info() const { return context_->info(); }

@@ -29,20 +29,6 @@ void FrameTarget::resize(int width, int height) {
 }
 
 void FrameTarget::create() {
-  glGenRenderbuffers(1, &msaa_color_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
-  glGenRenderbuffers(1, &msaa_depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
-  glGenFramebuffers(1, &msaa_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("multisampled framebuffer incomplete (" + std::to_string(samples_) + " samples)");
-  }
-
   glGenTextures(1, &resolve_texture_);
   glBindTexture(GL_TEXTURE_2D, resolve_texture_);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width_, height_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
@@ -51,8 +37,27 @@ void FrameTarget::create() {
   glGenFramebuffers(1, &resolve_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture_, 0);
+
+  // Depth storage goes with whichever framebuffer is drawn into.
+  glGenRenderbuffers(1, &msaa_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  if (samples_ > 1) {
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+    glGenRenderbuffers(1, &msaa_color_);
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
+    glGenFramebuffers(1, &msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  } else {
+    // Without multisampling draw straight into the texture: no resolve blit (it costs as much
+    // as a whole 2-D figure on llvmpipe), the shaders antialias lines, points and text.
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  }
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error("resolve framebuffer incomplete");
+    throw std::runtime_error("framebuffer incomplete (" + std::to_string(samples_) + " samples)");
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -67,7 +72,7 @@ void FrameTarget::destroy() {
 }
 
 void FrameTarget::begin(float r, float g, float b, float a) {
-  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : resolve_fbo_);
   glViewport(0, 0, width_, height_);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(r, g, b, a);
@@ -76,6 +81,10 @@ void FrameTarget::begin(float r, float g, float b, float a) {
 }
 
 void FrameTarget::resolve() {
+  if (samples_ <= 1) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return;
+  }
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);

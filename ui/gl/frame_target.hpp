@@ -8,7 +8,8 @@ namespace es::ui {
 
 class FrameTarget {
  public:
-  // samples is clamped to GL_MAX_SAMPLES; 1 means no multisampling.
+  // samples is clamped to GL_MAX_SAMPLES; 1 means no multisampling (drawn straight into the
+  // texture, resolve() does nothing).
   FrameTarget(int width, int height, int samples = 4);
   ~FrameTarget();
   FrameTarget(const FrameTarget&) = delete;

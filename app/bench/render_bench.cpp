@@ -1,0 +1,83 @@
+// `empowered bench`, render section: headless (OSMesa/llvmpipe) frames per second at 1280x720
+// for the reacher scene (Fig. 2 overlay) and the table tennis scene (Fig. 6) with 50 samples
+// each, and the share of an exported frame spent reading it back and encoding the PNG.
+#include <cstdio>
+#include <memory>
+
+#include "app/bench/bench.hpp"
+#include "engine/core/rng.hpp"
+#include "engine/tasks/task_registry.hpp"
+#include "ui/export/offscreen_renderer.hpp"
+#include "ui/export/png.hpp"
+#include "ui/views/reacher_view.hpp"
+#include "ui/views/table_tennis_view.hpp"
+
+namespace es::app::bench {
+namespace {
+
+constexpr int kW = 1280, kH = 720, kSamples = 50;
+
+// Traces of 50 samples of the task's initial policy (the physics is not part of the timing).
+template <class Trace>
+std::vector<Trace> traces(const std::string& task_name) {
+  const auto task = make_task(task_name, nlohmann::json::object());
+  Rng rng(1);
+  const Mat theta = task->initial_policy().sample(rng, kSamples);
+  std::vector<Trace> out;
+  for (Eigen::Index i = 0; i < theta.rows(); ++i) {
+    out.push_back(std::get<Trace>(task->rollout(theta.row(i).transpose(), static_cast<std::uint64_t>(i), true).trace));
+  }
+  return out;
+}
+
+void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, const std::function<ui::DrawList()>& build,
+            const BenchOptions& o) {
+  const double frame = seconds_per_call([&] {
+    const ui::DrawList dl = build();
+    r.draw(dl, kW, kH);
+    r.finish();
+  }, o.min_seconds);
+  ui::Image img;
+  const double readback = seconds_per_call([&] { img = r.read_back(); }, o.min_seconds);
+  const double encode = seconds_per_call([&] { (void)ui::encode_png(img); }, o.min_seconds);
+  const double exported = frame + readback + encode;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "render %-13s %4dx%d, %d samples: %7.2f ms/frame = %6.1f fps; readback %.2f ms + PNG %.1f ms "
+                "= %.0f%% of an exported frame (%.1f ms)\n",
+                scene, kW, kH, kSamples, 1e3 * frame, 1.0 / frame, 1e3 * readback, 1e3 * encode,
+                100.0 * (readback + encode) / exported, 1e3 * exported);
+  out << buf;
+}
+
+}  // namespace
+
+void render_section(std::ostream& out, const BenchOptions& o) {
+  ui::OffscreenRenderer renderer;
+  out << "render: " << renderer.info().renderer << ", " << renderer.info().version << "\n";
+  const ui::Rect frame{0, 0, kW, kH};
+
+  ui::ReacherSceneData reacher;
+  reacher.samples = traces<ReacherTrace>("reacher");
+  reacher.animated = 0;
+  reacher.step = 50;
+  reacher.title = "reacher, 50 samples";
+  report(out, "reacher", renderer, [&] {
+    ui::DrawList dl;
+    ui::ReacherView::draw(dl, reacher, ui::ReacherView::default_camera(reacher, frame), frame);
+    return dl;
+  }, o);
+
+  ui::TableTennisSceneData tt;
+  tt.samples = traces<TableTennisTrace>("table-tennis");
+  tt.title = "table tennis, 50 samples";
+  report(out, "table-tennis", renderer, [&] {
+    ui::DrawList dl;
+    ui::TableTennisView::draw(dl, tt, ui::TableTennisView::default_camera(frame), frame);
+    return dl;
+  }, o);
+  out << "render: 2-D views 1 sample (antialiased in the shaders), 3-D views " << renderer.target().samples()
+      << "x MSAA\n";
+}
+
+}  // namespace es::app::bench
