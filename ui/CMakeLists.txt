@@ -59,4 +59,3 @@ target_link_libraries(es_ui_imgui PUBLIC es_glad PkgConfig::IMGUI)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
-add_subdirectory(app)  # the interactive app (GLFW + ImGui panels), ui/app/CMakeLists.txt
