@@ -108,7 +108,7 @@ TEST(TableTennisPlayer, DemonstrationReturnsTheNominalBallOntoTheOpponentsHalf) 
       q = plan.demo.position.row(last).transpose() + (step - start - last) * o.dt * plan.qdot_hit;
     }
   };
-  const StrokeResult res = simulate_stroke(o, arm, nominal_serve(o), demo, plan.hit_time + 0.3, nullptr);
+  const StrokeResult res = simulate_stroke(o, arm, nominal_serve(o), 0, demo, plan.hit_time + 0.3, nullptr);
   ASSERT_TRUE(res.valid) << res.warning;
   ASSERT_TRUE(res.info.hit);
   EXPECT_NEAR(res.info.hit_time, plan.hit_time, 0.01);

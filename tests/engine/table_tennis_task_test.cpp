@@ -70,6 +70,18 @@ TEST(TableTennisTask, SameParametersAndSeedGiveIdenticalRollouts) {
   EXPECT_NE(a.reward, c.reward);  // the seed drives the launcher noise
 }
 
+TEST(TableTennisTask, SharedServeFlightMatchesAFullSimulation) {
+  // A negligible launcher noise switches the shared pre-stroke flight off.
+  TableTennisOptions o;
+  o.launch_velocity_noise = 1e-15;
+  const TableTennisTask full(o);
+  const Vec theta = task().imitated_theta();
+  const Rollout shared = task().rollout(theta, 0, true), simulated = full.rollout(theta, 0, true);
+  EXPECT_LT((shared.outcomes[0] - simulated.outcomes[0]).norm(), 1e-3);
+  EXPECT_EQ(std::get<TableTennisTrace>(shared.trace).ball_path.size(),
+            std::get<TableTennisTrace>(simulated.trace).ball_path.size());
+}
+
 TEST(TableTennisTask, BrokenParametersGiveAFinitePenalty) {
   Vec theta = task().imitated_theta();
   theta[3] = std::nan("");

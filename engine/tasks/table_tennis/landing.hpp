@@ -12,8 +12,8 @@
 //                                                  never reaching the plane (d from the ball's
 //                                                  last position)
 //   R = -min_t |ball centre - racket centre|      the racket never touches the ball
-// With the defaults (4 / (d + 0.2)) a return within 2 cm of the target scores above 18, the
-// paper's level for good returns; one 0.3 m off scores 8.
+// With the defaults (3.64 / (d + 0.2)) a return on the target scores 18.2, the paper's level
+// for good returns; one 0.3 m off scores 7.3.
 #include <Eigen/Core>
 
 #include "engine/tasks/table_tennis/ball_flight.hpp"

@@ -11,13 +11,13 @@ namespace {
 constexpr double kWorldRadius = 10.0;
 }  // namespace
 
-StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, const BallState& serve,
+StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, const BallState& ball0, int first_step,
                              const JointSchedule& joints, double miss_time, TableTennisTrace* trace) {
   StrokeResult res;
   Vec q(kRobotJoints);
   TableTennisWorld world(o);
-  world.set_ball(serve);
-  joints(0, q);
+  world.set_ball(ball0);
+  joints(first_step, q);
   world.place_racket(arm.forward_kinematics(q).racket);
   LandingTracker tracker(o);
 
@@ -30,18 +30,19 @@ StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, c
   if (trace) {
     sample_every = std::max(1, static_cast<int>(std::lround(trace->dt / o.dt)));
     trace->dt = sample_every * o.dt;
-    record(serve.position, arm.forward_kinematics(q).racket);
+    if (first_step == 0) record(ball0.position, arm.forward_kinematics(q).racket);
   }
 
   const int max_steps = static_cast<int>(std::lround(o.max_duration / o.dt));
   const int miss_step = static_cast<int>(std::lround(miss_time / o.dt));
-  for (int n = 1; n <= max_steps; ++n) {
+  for (int n = first_step + 1; n <= max_steps; ++n) {
     joints(n, q);
     const Eigen::Isometry3d racket = arm.forward_kinematics(q).racket;
     world.move_racket(racket);
     const BallContacts contacts = world.step();
     const BallState ball = world.ball();
     res.steps = n;
+    res.ball = ball;
     if (!ball.position.allFinite() || !ball.velocity.allFinite()) {
       res.valid = false;
       res.warning = "the ball's state became non-finite";

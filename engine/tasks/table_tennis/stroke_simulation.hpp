@@ -16,15 +16,17 @@ struct StrokeResult {
   LandingInfo info;
   bool valid = true;
   std::string warning;  // why the simulation went wrong
-  int steps = 0;        // Bullet steps taken
+  int steps = 0;        // last step simulated
+  BallState ball;       // the ball's state after it
 };
 
 // Joint positions at step n (time n dt since the serve).
 using JointSchedule = std::function<void(int step, Vec& q)>;
 
-// Ends once the outcome is known, `miss_time` after the serve without a touch, or at
-// max_duration. Fills `trace` (sampled every trace->dt) when it is not null.
-StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, const BallState& serve,
+// `ball` is the ball's state at step first_step (0: the serve). Ends once the outcome is known,
+// `miss_time` after the serve without a touch, or at max_duration. Appends to `trace` (samples
+// every trace->dt, the one at first_step included only when first_step is 0) when not null.
+StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, const BallState& ball, int first_step,
                              const JointSchedule& joints, double miss_time, TableTennisTrace* trace);
 
 }  // namespace es

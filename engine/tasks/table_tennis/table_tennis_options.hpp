@@ -46,8 +46,10 @@ struct TableTennisOptions {
 
   // Reward R = reward_scale / (d + reward_offset) for a return landing on the opponent's
   // half; times miss_factor for one landing anywhere else (net, own half, off the table).
+  // 3.64 / 0.2 = 18.2 on target: the paper's level. Empowered Skills is not invariant to the
+  // reward's scale (beta is in reward units); the Table II preset scales it by 100.
   Eigen::Vector2d target{-1.0, 0.45};
-  double reward_scale = 4.0, reward_offset = 0.2;
+  double reward_scale = 3.64, reward_offset = 0.2;
   double miss_factor = 0.5;
   double invalid_penalty = -10.0;  // simulation went wrong (NaN, ball left the world)
 
@@ -56,7 +58,8 @@ struct TableTennisOptions {
   double landing_speed_max = 12.0;
 
   // Initial search distribution around the imitated goals [rad or m] and goal velocities.
-  double initial_goal_std = 0.02, initial_goal_velocity_std = 0.2;
+  // The defaults spread the initial returns over about +-0.2 m and nearly all of them hit.
+  double initial_goal_std = 0.01, initial_goal_velocity_std = 0.1;
 
   static TableTennisOptions from_json(const nlohmann::json& j);
   nlohmann::json to_json() const;

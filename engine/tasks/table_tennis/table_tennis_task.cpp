@@ -44,6 +44,15 @@ TableTennisTask::TableTennisTask(TableTennisOptions options)
   p.goal_velocity.array() += 1.0;
   d_goal_velocity_ = dmp_.rollout(p, plan_.q_rest, steps).position - base_;
 
+  if (options_.launch_position_noise == 0.0 && options_.launch_velocity_noise == 0.0) {
+    const Vec q_rest = base_.row(0).transpose();
+    const StrokeResult before = simulate_stroke(options_, arm_, nominal_serve(options_), 0,
+                                                [&](int, Vec& q) { q = q_rest; }, plan_.start_time, &trace_before_start_);
+    cached_serve_ = before.valid && !before.info.hit && before.steps == start_step_;
+    ball_at_start_ = before.ball;
+    min_distance_before_start_ = before.info.min_racket_distance;
+  }
+
   const double m = options_.landing_margin;
   OutcomeSpace position;
   position.name = "landing-position";
@@ -133,9 +142,14 @@ Rollout TableTennisTask::rollout(const Vec& theta, std::uint64_t seed, bool keep
   };
 
   TableTennisTrace trace;
-  const StrokeResult res = simulate_stroke(o, arm_, serve(o, seed), joints_at, plan_.hit_time + kMissGrace,
+  if (cached_serve_ && keep_trace) trace = trace_before_start_;
+  StrokeResult res = cached_serve_
+                         ? simulate_stroke(o, arm_, ball_at_start_, start_step_, joints_at, plan_.hit_time + kMissGrace,
+                                           keep_trace ? &trace : nullptr)
+                         : simulate_stroke(o, arm_, serve(o, seed), 0, joints_at, plan_.hit_time + kMissGrace,
                                            keep_trace ? &trace : nullptr);
   if (!res.valid) return failed(res.warning);
+  if (cached_serve_) res.info.min_racket_distance = std::min(res.info.min_racket_distance, min_distance_before_start_);
   const LandingInfo& info = res.info;
   Rollout out;
   out.reward = landing_reward(o, info);

@@ -6,13 +6,14 @@
 // (hand_coded_player.hpp). theta (18 numbers) = the 9 goal positions [m, rad] followed by the 9
 // goal velocities [m/s, rad/s]; the forcing weights stay those of the imitation. The initial
 // policy is centred on the imitated goals with independent std initial_goal_std and
-// initial_goal_velocity_std (defaults 0.02 and 0.2: most initial samples still hit the ball).
+// initial_goal_velocity_std (defaults 0.01 and 0.1: nearly all initial samples hit the ball).
 //
 // The arm rests in its backswing posture until the stroke starts (hit time - movement_duration),
 // runs the DMPs through the hit and follow_through seconds after it, and then stops. Reward and
 // outcomes: landing.hpp. The episode ends once the outcome is known (the returned ball entered
 // the table plane or hit the floor; 0.3 s after the planned hit without a touch) or at
-// max_duration.
+// max_duration; with a noise-free launcher the ball's flight up to the stroke's start is
+// simulated once and shared.
 #include <nlohmann/json.hpp>
 
 #include "engine/dmp/dmp.hpp"
@@ -63,6 +64,13 @@ class TableTennisTask final : public Task {
   // by Dmp::rollout; a rollout then costs three multiply-adds per joint and step.
   Mat base_, d_goal_, d_goal_velocity_;
   int start_step_ = 0;
+  // Without launcher noise the ball flies the same way in every rollout until the arm starts
+  // to move: that part is simulated once (in Bullet, racket at rest), and each rollout's fresh
+  // world starts from the ball's state at the stroke's start. Empty with noise.
+  bool cached_serve_ = false;
+  BallState ball_at_start_;
+  double min_distance_before_start_ = 1e9;
+  TableTennisTrace trace_before_start_;
   std::vector<OutcomeSpace> spaces_;
 };
 
