@@ -13,6 +13,8 @@ class EmpoweredUpdate final : public PolicyUpdate {
   std::string name() const override { return "empowered"; }
   Gaussian update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) override;
   void reset() override { eta_ = -1; }
+  nlohmann::json state() const override { return {{"eta", eta_}}; }
+  void restore(const nlohmann::json& j) override { eta_ = j.value("eta", -1.0); }
 
   // The integration domain for these outcomes (see UpdateSettings::integration_domain).
   static OutcomeGrid integration_grid(const Mat& outcomes, const OutcomeSpace& space, const UpdateSettings& s);

@@ -5,6 +5,8 @@
 
 #include "engine/algorithms/empowered_dual.hpp"
 #include "engine/algorithms/reps_update.hpp"
+#include "engine/core/error.hpp"
+#include "engine/core/json_options.hpp"
 
 namespace es {
 
@@ -78,6 +80,19 @@ double eta_for_kl(const Vec& lambda, const Vec& r_v, double omega, double epsilo
 }
 
 }  // namespace
+
+nlohmann::json MoreUpdate::state() const {
+  nlohmann::json thetas = nlohmann::json::array();
+  for (const auto& t : pool_theta_) thetas.push_back(es::to_json(t));
+  return {{"pool_theta", thetas}, {"pool_reward", std::vector<double>(pool_reward_.begin(), pool_reward_.end())}};
+}
+
+void MoreUpdate::restore(const nlohmann::json& j) {
+  reset();
+  for (const auto& t : j.value("pool_theta", nlohmann::json::array())) pool_theta_.push_back(vec_from_json(t));
+  for (const auto& r : j.value("pool_reward", nlohmann::json::array())) pool_reward_.push_back(r.get<double>());
+  if (pool_theta_.size() != pool_reward_.size()) throw InputError("MORE pool in session is inconsistent");
+}
 
 Gaussian MoreUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
   report.algorithm = name();

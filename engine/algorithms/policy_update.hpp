@@ -3,6 +3,8 @@
 // a report out. Implementations may keep state between iterations (warm starts, MORE's pool);
 // reset() forgets it.
 #include <memory>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -65,6 +67,9 @@ class PolicyUpdate {
   virtual std::string name() const = 0;
   virtual Gaussian update(const UpdateInput& in, const UpdateSettings& settings, UpdateReport& report) = 0;
   virtual void reset() {}
+  // Warm-start state carried between iterations (eta, MORE's pool), for exact save and load.
+  virtual nlohmann::json state() const { return nlohmann::json::object(); }
+  virtual void restore(const nlohmann::json& /*state*/) {}
 };
 
 // "reps", "empowered" or "more"; throws InputError listing the valid names.

@@ -14,6 +14,8 @@ class RepsUpdate final : public PolicyUpdate {
   std::string name() const override { return "reps"; }
   Gaussian update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) override;
   void reset() override { eta_ = -1; }
+  nlohmann::json state() const override { return {{"eta", eta_}}; }
+  void restore(const nlohmann::json& j) override { eta_ = j.value("eta", -1.0); }
 
  private:
   double eta_ = -1;  // warm start

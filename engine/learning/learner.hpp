@@ -65,6 +65,8 @@ class Learner {
   // Swaps the task (e.g. new obstacles) keeping policy and iteration count.
   void set_task(std::shared_ptr<const Task> task);
 
+  nlohmann::json update_state() const { return update_->state(); }
+  void restore_update_state(const nlohmann::json& j) { update_->restore(j); }
   // The generator's state, for saving and restoring a session exactly.
   std::string rng_state() const;
   void set_rng_state(const std::string& state, int iteration);

@@ -1,13 +1,16 @@
 #include "engine/learning/session.hpp"
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/core/json_options.hpp"
 #include "engine/tasks/task_registry.hpp"
 
 namespace es {
 
 bool PendingCommands::empty() const {
   return !beta && !epsilon && !alpha && !outcome && !algorithm && !samples && !task_options && !paused &&
-         !max_iterations_per_second && !seed && steps == 0 && !reset;
+         !max_iterations_per_second && !seed && steps == 0 && !reset && rankings.empty() && undo_rankings == 0 &&
+         saves.empty();
 }
 
 LearningSession::LearningSession(ExperimentConfig config, bool start_paused)
@@ -50,6 +53,17 @@ void LearningSession::set_samples(int v) { command([&](PendingCommands& c) { c.s
 void LearningSession::set_task_options(const nlohmann::json& v) { command([&](PendingCommands& c) { c.task_options = v; }); }
 void LearningSession::set_paused(bool v) { command([&](PendingCommands& c) { c.paused = v; }); }
 void LearningSession::set_rate_limit(double v) { command([&](PendingCommands& c) { c.max_iterations_per_second = v; }); }
+void LearningSession::add_ranking(const RankingEvent& e) { command([&](PendingCommands& c) { c.rankings.push_back(e); }); }
+void LearningSession::undo_ranking() { command([&](PendingCommands& c) { ++c.undo_rankings; }); }
+void LearningSession::set_alpha(double v) { command([&](PendingCommands& c) { c.alpha = v; }); }
+
+std::future<std::string> LearningSession::save(const std::string& path) {
+  std::promise<std::string> done;
+  auto result = done.get_future();
+  command([&](PendingCommands& c) { c.saves.emplace_back(path, std::move(done)); });
+  return result;
+}
+
 void LearningSession::step() { command([&](PendingCommands& c) { ++c.steps; }); }
 void LearningSession::reset(std::optional<std::uint64_t> seed) {
   command([&](PendingCommands& c) {
@@ -105,12 +119,127 @@ void LearningSession::apply(PendingCommands& c, std::vector<std::string>& messag
     task_ = task;
     config_.task_options = *c.task_options;
   });
+  if (c.alpha) attempt("alpha", [&] {
+    if (!std::isfinite(*c.alpha)) throw InputError("alpha must be finite");
+    alpha_ = *c.alpha;
+  });
+  for (const auto& e : c.rankings) attempt("ranking", [&] { feedback_for_current_space().add(e); });
+  for (int i = 0; i < c.undo_rankings; ++i) {
+    if (!feedback_for_current_space().undo()) messages.push_back("undo: no ranking left to undo");
+  }
+  if (!c.rankings.empty() || c.undo_rankings > 0) feedback_for_current_space().fit();
   if (c.paused) paused_ = *c.paused;
   if (c.max_iterations_per_second) max_rate_ = std::max(0.0, *c.max_iterations_per_second);
   if (c.reset) attempt("reset", [&] {
     if (c.seed) config_.seed = *c.seed;
     rebuild_learner();
   });
+  for (auto& [path, done] : c.saves) {
+    try {
+      write_file_atomically(path, to_json().dump(1) + "\n");
+      done.set_value("");
+    } catch (const std::exception& e) {
+      messages.push_back(std::string("save: ") + e.what());
+      done.set_value(e.what());
+    }
+  }
+}
+
+FeedbackModel& LearningSession::feedback_for_current_space() {
+  auto it = feedback_.find(outcome_);
+  if (it == feedback_.end()) it = feedback_.emplace(outcome_, FeedbackModel(learner_->outcome_space())).first;
+  return it->second;
+}
+
+namespace {
+constexpr const char* kSessionFormat = "empowered-skills-session";
+constexpr int kSessionVersion = 1;
+
+nlohmann::json metrics_to_json(const IterationMetrics& m) {
+  return {{"iteration", m.iteration}, {"policy_entropy", m.policy_entropy}, {"outcome_entropy", m.outcome_entropy},
+          {"outcome_entropy_knn", m.outcome_entropy_knn}, {"outcome_area", m.outcome_area},
+          {"reward_mean", m.reward_mean}, {"reward_std", m.reward_std}, {"kl", m.kl}, {"eta", m.eta},
+          {"ess", m.ess}, {"invalid_samples", m.invalid_samples}};
+}
+
+IterationMetrics metrics_from_json(const nlohmann::json& j) {
+  IterationMetrics m;
+  m.iteration = j.at("iteration").get<int>();
+  m.policy_entropy = j.at("policy_entropy").get<double>();
+  m.outcome_entropy = j.at("outcome_entropy").get<double>();
+  m.outcome_entropy_knn = j.at("outcome_entropy_knn").get<double>();
+  m.outcome_area = j.at("outcome_area").get<double>();
+  m.reward_mean = j.at("reward_mean").get<double>();
+  m.reward_std = j.at("reward_std").get<double>();
+  m.kl = j.at("kl").get<double>();
+  m.eta = j.at("eta").get<double>();
+  m.ess = j.at("ess").get<double>();
+  m.invalid_samples = j.at("invalid_samples").get<int>();
+  return m;
+}
+}  // namespace
+
+nlohmann::json LearningSession::to_json() const {
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& m : history_) history.push_back(metrics_to_json(m));
+  nlohmann::json feedback = nlohmann::json::object();
+  for (const auto& [space, model] : feedback_) feedback[space] = model.to_json();
+  nlohmann::json config = config_.to_json();
+  config["outcome"] = outcome_;
+  return {{"format", kSessionFormat},
+          {"version", kSessionVersion},
+          {"config", config},
+          {"alpha", alpha_},
+          {"paused", paused_},
+          {"iteration", learner_->iteration()},
+          {"rng_state", learner_->rng_state()},
+          {"policy", {{"mean", es::to_json(learner_->policy().mean())}, {"cov", es::to_json(learner_->policy().cov())}}},
+          {"update_state", learner_->update_state()},
+          {"history", history},
+          {"feedback", feedback}};
+}
+
+std::unique_ptr<LearningSession> LearningSession::load(const std::string& path, bool start_paused) {
+  const std::string text = read_file(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError("'" + path + "' is not a session file (not valid JSON: " + e.what() + ")");
+  }
+  if (!j.is_object() || j.value("format", std::string()) != kSessionFormat) {
+    throw InputError("'" + path + "' is not an Empowered Skills session file (no \"format\": \"" +
+                     std::string(kSessionFormat) + "\")");
+  }
+  if (j.value("version", 0) != kSessionVersion) {
+    throw InputError("'" + path + "' is a session file of an unsupported version");
+  }
+  return std::make_unique<LearningSession>(j, start_paused, "session '" + path + "'");
+}
+
+LearningSession::LearningSession(const nlohmann::json& saved, bool start_paused, const std::string& context)
+    : paused_(start_paused) {
+  try {
+    config_ = ExperimentConfig::from_json(saved.at("config"), context + ": config");
+    rebuild_learner();
+    alpha_ = saved.at("alpha").get<double>();
+    auto policy = Gaussian::make_repaired(vec_from_json(saved.at("policy").at("mean")), mat_from_json(saved.at("policy").at("cov")));
+    if (!policy || policy->dim() != task_->parameter_dim()) throw InputError(context + ": policy does not fit the task");
+    learner_->set_policy(*policy);
+    learner_->set_rng_state(saved.at("rng_state").get<std::string>(), saved.at("iteration").get<int>());
+    learner_->restore_update_state(saved.at("update_state"));
+    for (const auto& m : saved.at("history")) history_.push_back(metrics_from_json(m));
+    for (const auto& [space, model] : saved.at("feedback").items()) {
+      const auto& spaces = task_->outcome_spaces();
+      const auto idx = static_cast<std::size_t>(task_->outcome_index(space));
+      feedback_.emplace(space, FeedbackModel::from_json(model, spaces[idx]));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(context + " is broken: " + e.what());
+  }
+  pool_ = std::make_unique<ThreadPool>(static_cast<std::size_t>(config_.threads));
+  publish(std::nullopt, {});
+  thread_ = std::thread([this] { run(); });
 }
 
 void LearningSession::publish(std::optional<IterationResult> last, std::vector<std::string> messages) {
@@ -126,6 +255,9 @@ void LearningSession::publish(std::optional<IterationResult> last, std::vector<s
   s->last = std::move(last);
   s->history = history_;
   s->messages = std::move(messages);
+  auto fb = feedback_.find(outcome_);
+  s->feedback = std::make_shared<const FeedbackModel>(fb != feedback_.end() ? fb->second : FeedbackModel(learner_->outcome_space()));
+  s->alpha = alpha_;
   {
     std::lock_guard lock(mutex_);
     current_ = std::move(s);
@@ -169,7 +301,12 @@ void LearningSession::run() {
       std::lock_guard lock(mutex_);
       pending_.steps += c.steps - 1;
     }
-    IterationResult it = learner_->step(config_.update, pool_.get(), /*keep_traces=*/true);
+    const FeedbackModel& model = feedback_for_current_space();
+    const double alpha = alpha_;
+    const RewardShaping shaping = [&model, alpha](const Mat& outcomes, const OutcomeSpace&, const Vec& rewards) {
+      return model.shape_rewards(rewards, outcomes, alpha);
+    };
+    IterationResult it = learner_->step(config_.update, pool_.get(), /*keep_traces=*/true, shaping);
     history_.push_back(it.metrics);
     for (const auto& w : it.report.warnings) messages.push_back(w);
     publish(std::move(it), std::move(messages));

@@ -8,6 +8,8 @@
 // Nothing else is shared: the Learner, the task and the thread pool belong to the learner thread.
 #include <chrono>
 #include <condition_variable>
+#include <future>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -15,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/feedback/feedback_model.hpp"
 #include "engine/learning/experiment_config.hpp"
 #include "engine/learning/learner.hpp"
 
@@ -31,6 +34,10 @@ struct Snapshot {
   std::optional<IterationResult> last;    // samples, rollouts (with traces), update report
   std::vector<IterationMetrics> history;  // one entry per completed iteration
   std::vector<std::string> messages;      // warnings of the last iteration and command errors
+  // Human feedback for the current outcome space (the log and its fitted utility) and the
+  // weight alpha of its standardised utility in the rewards.
+  std::shared_ptr<const FeedbackModel> feedback;
+  double alpha = 0.0;
 };
 
 struct PendingCommands {
@@ -43,12 +50,17 @@ struct PendingCommands {
   std::optional<std::uint64_t> seed;                // with reset
   int steps = 0;       // single steps requested while paused
   bool reset = false;  // back to the initial policy (new seed if given)
+  std::vector<RankingEvent> rankings;  // confirmed by the user
+  int undo_rankings = 0;
+  std::vector<std::pair<std::string, std::promise<std::string>>> saves;  // path, error ("" = ok)
   bool empty() const;
 };
 
 class LearningSession {
  public:
   explicit LearningSession(ExperimentConfig config, bool start_paused = false);
+  // From a parsed session file (see load()).
+  LearningSession(const nlohmann::json& saved, bool start_paused, const std::string& context);
   ~LearningSession();
   LearningSession(const LearningSession&) = delete;
   LearningSession& operator=(const LearningSession&) = delete;
@@ -67,6 +79,18 @@ class LearningSession {
   void set_rate_limit(double iterations_per_second);
   void step();
   void reset(std::optional<std::uint64_t> seed = std::nullopt);
+  // Human feedback (see engine/feedback/feedback_model.hpp).
+  void add_ranking(const RankingEvent& event);
+  void undo_ranking();
+  void set_alpha(double alpha);
+
+  // Writes the whole session (configuration, policy, generator and update state, metric history,
+  // feedback logs, obstacles) as JSON, atomically, at the next safe point. The future holds ""
+  // on success or the error message.
+  std::future<std::string> save(const std::string& path);
+  // Restores a saved session exactly: continuing it gives the numbers the original would have.
+  // Throws InputError with a clear message for a missing, broken or foreign file.
+  static std::unique_ptr<LearningSession> load(const std::string& path, bool start_paused = true);
 
   // Waits until at least n iterations are complete (tests, headless use).
   bool wait_for_iteration(int n, std::chrono::milliseconds timeout) const;
@@ -79,6 +103,8 @@ class LearningSession {
   void apply(PendingCommands& c, std::vector<std::string>& messages);
   void rebuild_learner();
   void publish(std::optional<IterationResult> last, std::vector<std::string> messages);
+  FeedbackModel& feedback_for_current_space();
+  nlohmann::json to_json() const;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
@@ -95,6 +121,8 @@ class LearningSession {
   std::unique_ptr<Learner> learner_;
   std::unique_ptr<ThreadPool> pool_;
   std::vector<IterationMetrics> history_;
+  std::map<std::string, FeedbackModel> feedback_;  // one log per outcome space
+  double alpha_ = 0.0;
   std::thread thread_;
 };
 

@@ -5,6 +5,10 @@
 #include <atomic>
 #include <thread>
 
+#include <filesystem>
+
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/error.hpp"
 #include "engine/learning/session.hpp"
 #include "engine/tasks/task_registry.hpp"
 
@@ -88,6 +92,64 @@ TEST(Session, ConcurrentReadersAndWritersDoNotRace) {
   ASSERT_TRUE(s.wait_for_iteration(1, std::chrono::seconds(60)));
   stop = true;
   ui.join();
+}
+
+}  // namespace
+}  // namespace es
+
+namespace es {
+namespace {
+
+TEST(SessionFile, SaveThenLoadReproducesTheSessionExactly) {
+  const auto path = (std::filesystem::temp_directory_path() / "es_session_test.json").string();
+  ExperimentConfig c = tiny();
+  for (const std::string algo : {"empowered", "more"}) {
+    c.algorithm = algo;
+    LearningSession a(c, true);
+    for (int i = 0; i < 3; ++i) a.step();
+    ASSERT_TRUE(a.wait_for_iteration(3, std::chrono::seconds(60)));
+    const auto snap = a.snapshot();
+    RankingEvent e;
+    e.outcome_space = snap->outcome;
+    e.outcomes = snap->last->outcomes.topRows(4);
+    e.order = {2, 0, 3, 1};
+    a.add_ranking(e);
+    a.set_alpha(500);
+    ASSERT_EQ(a.save(path).get(), "");
+    auto b = LearningSession::load(path);
+    EXPECT_EQ(b->snapshot()->iteration, 3);
+    EXPECT_EQ(b->snapshot()->history.size(), 3u);
+    EXPECT_EQ(b->snapshot()->feedback->events().size(), 1u);
+    for (int i = 0; i < 2; ++i) {
+      a.step();
+      b->step();
+    }
+    ASSERT_TRUE(a.wait_for_iteration(5, std::chrono::seconds(60)));
+    ASSERT_TRUE(b->wait_for_iteration(5, std::chrono::seconds(60)));
+    EXPECT_EQ(a.snapshot()->last->rewards, b->snapshot()->last->rewards) << algo;
+    EXPECT_EQ(a.snapshot()->last->shaped, b->snapshot()->last->shaped) << algo;
+    EXPECT_EQ(a.snapshot()->policy.mean(), b->snapshot()->policy.mean()) << algo;
+    EXPECT_EQ(a.snapshot()->policy.cov(), b->snapshot()->policy.cov()) << algo;
+  }
+}
+
+TEST(SessionFile, BrokenAndForeignFilesAreRejectedClearly) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto broken = (dir / "es_broken_session.json").string();
+  const auto foreign = (dir / "es_foreign_session.json").string();
+  write_file_atomically(broken, "{\"format\": \"empowered-skills-session\", ");
+  write_file_atomically(foreign, "{\"task\": \"reacher\"}");
+  auto message = [](const std::string& p) {
+    try {
+      LearningSession::load(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message(broken).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(message(foreign).find("not an Empowered Skills session"), std::string::npos);
+  EXPECT_NE(message((dir / "no_such_session.json").string()).find("cannot read"), std::string::npos);
 }
 
 }  // namespace
