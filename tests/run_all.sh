@@ -14,14 +14,16 @@ cmake --build "$root/build" -j "$jobs"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 
 echo "== engine tests under ASan + UBSan"
-cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 without debug info keeps the sanitizer builds short; Debug keeps Eigen's own assertions on
+# (they catch aliasing and size errors that the sanitizers cannot see).
+cmake -S "$root" -B "$root/build-asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 \
   -DES_ENGINE_ONLY=ON -DES_SANITIZE=address,undefined
 cmake --build "$root/build-asan" -j "$jobs" --target es_engine_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" -L engine
 
 echo "== session tests under TSan"
-cmake -S "$root" -B "$root/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$root" -B "$root/build-tsan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 \
   -DES_ENGINE_ONLY=ON -DES_SANITIZE=thread
 cmake --build "$root/build-tsan" -j "$jobs" --target es_session_tests
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \

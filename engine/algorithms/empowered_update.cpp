@@ -43,17 +43,9 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
   if (!(s.beta > 0)) {
     // beta = 0 is REPS exactly (the dual's outcome term is undefined there); no features are
     // drawn, so the generator advances exactly as REPS' does.
-    EmpoweredDual reps(in.rewards, s.epsilon);
-    const DualSolution sol = reps.solve(eta_, Vec());
+    const DualSolution sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta_, Vec());
     eta_ = sol.eta;
-    report.eta = sol.eta;
-    report.mu = Vec();
-    report.dual = sol.value;
-    report.dual_iterations = sol.iterations;
-    report.gradient_norm = sol.gradient_norm;
-    report.converged = sol.converged;
-    report.sample_kl = sol.sample_kl;
-    return fit_weighted_policy(in, sol.weights, report);
+    return fit_dual_solution(in, sol, report);
   }
 
   const Eigen::Index N = in.theta.rows();
@@ -97,19 +89,11 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
     report.warnings.push_back("eq. 7 dual did not converge (gradient " + std::to_string(sol.gradient_norm) +
                               "); REPS weights used for this iteration");
     report.fallback = true;
-    EmpoweredDual reps(in.rewards, s.epsilon);
-    sol = reps.solve(eta0, Vec());
+    sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta0, Vec());
     sol.mu = Vec::Zero(phi.cols());
   }
   eta_ = sol.eta;
-  report.eta = sol.eta;
-  report.mu = sol.mu;
-  report.dual = sol.value;
-  report.dual_iterations = sol.iterations;
-  report.gradient_norm = sol.gradient_norm;
-  report.converged = sol.converged;
-  report.sample_kl = sol.sample_kl;
-  return fit_weighted_policy(in, sol.weights, report);
+  return fit_dual_solution(in, sol, report);
 }
 
 }  // namespace es

@@ -22,9 +22,12 @@ QuadraticModel fit_quadratic(const Mat& z, const Vec& y, double ridge) {
       for (Eigen::Index b = a; b < D; ++b) X(i, col++) = z(i, a) * z(i, b);
     }
   }
-  Mat lhs = X.transpose() * X;
+  // X^T X through a symmetric rank update: half the work of the full product, and this
+  // 496 x 496 normal matrix is the bulk of a MORE update in 30 dimensions.
+  Mat lhs = Mat::Zero(P, P);
+  lhs.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   lhs.diagonal().tail(P - 1).array() += ridge * static_cast<double>(n);  // intercept unpenalised
-  const Vec coef = lhs.ldlt().solve(X.transpose() * y);
+  const Vec coef = lhs.selfadjointView<Eigen::Lower>().ldlt().solve(X.transpose() * y);
   QuadraticModel m;
   if (!coef.allFinite()) return m;
   m.c = coef[0];
@@ -122,12 +125,7 @@ Gaussian MoreUpdate::update(const UpdateInput& in, const UpdateSettings& s, Upda
   auto fall_back = [&](const std::string& why) {
     report.warnings.push_back("MORE: " + why + "; REPS step used instead");
     report.fallback = true;
-    EmpoweredDual dual(in.rewards, s.epsilon);
-    const DualSolution sol = dual.solve(-1, Vec());
-    report.eta = sol.eta;
-    report.dual = sol.value;
-    report.sample_kl = sol.sample_kl;
-    return fit_weighted_policy(in, sol.weights, report);
+    return fit_dual_solution(in, EmpoweredDual(in.rewards, s.epsilon).solve(-1, Vec()), report);
   };
 
   QuadraticModel model = fit_quadratic(z, y, s.more_ridge);

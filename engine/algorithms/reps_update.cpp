@@ -20,18 +20,22 @@ Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateRe
   return fit->policy;
 }
 
-Gaussian RepsUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
-  report.algorithm = name();
-  EmpoweredDual dual(in.rewards, s.epsilon);
-  const DualSolution sol = dual.solve(eta_, Vec());
-  eta_ = sol.eta;
+Gaussian fit_dual_solution(const UpdateInput& in, const DualSolution& sol, UpdateReport& report) {
   report.eta = sol.eta;
+  report.mu = sol.mu;
   report.dual = sol.value;
   report.dual_iterations = sol.iterations;
   report.gradient_norm = sol.gradient_norm;
   report.converged = sol.converged;
   report.sample_kl = sol.sample_kl;
   return fit_weighted_policy(in, sol.weights, report);
+}
+
+Gaussian RepsUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
+  report.algorithm = name();
+  const DualSolution sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta_, Vec());
+  eta_ = sol.eta;
+  return fit_dual_solution(in, sol, report);
 }
 
 }  // namespace es

@@ -8,6 +8,11 @@ namespace es {
 // warning) if the weights are degenerate.
 Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateReport& report);
 
+struct DualSolution;
+// Records a solved dual in the report (eta, mu, value, convergence, sample KL), then fits the
+// new policy to its weights with fit_weighted_policy.
+Gaussian fit_dual_solution(const UpdateInput& in, const DualSolution& sol, UpdateReport& report);
+
 // Episodic REPS: w_i ~ exp(R_i / eta), eta from the dual g(eta) = eta*eps + eta*log mean exp(R/eta).
 class RepsUpdate final : public PolicyUpdate {
  public:
