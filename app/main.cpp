@@ -12,8 +12,10 @@ int main(int argc, char** argv) {
   es::app::add_bench_command(app);
   es::app::add_export_command(app);
   es::app::add_figures_command(app);
+  es::app::add_gui_command(app);
   try {
     app.parse(argc, argv);
+    if (app.get_subcommands().empty()) return es::app::run_default_gui();
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const es::InputError& e) {
@@ -22,9 +24,6 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
-  }
-  if (app.get_subcommands().empty()) {
-    std::cout << app.help();
   }
   return 0;
 }

@@ -22,3 +22,4 @@ endif()
 if(NOT ES_ENGINE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
+add_subdirectory(app)  # the interactive app (issue 5): tests/app/CMakeLists.txt

@@ -1,0 +1,68 @@
+// `empowered gui` (and `empowered` with no arguments): the interactive app in a GLFW window.
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "app/commands/commands.hpp"
+#include "app/commands/config_flags.hpp"
+#include "engine/core/error.hpp"
+#include "ui/app/glfw_window.hpp"
+
+namespace es::app {
+
+namespace {
+struct GuiFlags {
+  ConfigFlags config;
+  std::string size = "1280x720";
+  std::string screenshot, config_dir, output_dir = "out/app";
+  int quit_after_frames = -1;
+  bool paused = false, no_vsync = false, frame_times = false;
+};
+
+int run_gui(const GuiFlags& f) {
+  WindowOptions o;
+  o.app.config = f.config.resolve();
+  // Leave a core to the window: a learner using every core makes frames stutter.
+  if (!f.config.threads) o.app.config.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  // Without a preset or --beta, start where the entropy bonus is visible.
+  if (f.config.preset.empty() && !f.config.beta) o.app.config.update.beta = 1000;
+  o.app.start_paused = f.paused;
+  o.app.settings.output_dir = f.output_dir;
+  if (std::sscanf(f.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 320 || o.height < 240) {
+    throw InputError("--size must look like 1280x720 (at least 320x240), got '" + f.size + "'");
+  }
+  o.screenshot = f.screenshot;
+  o.config_dir = f.config_dir;
+  o.quit_after_frames = f.quit_after_frames;
+  o.vsync = !f.no_vsync;
+  o.report_frame_times = f.frame_times;
+  return run_window(std::move(o));
+}
+}  // namespace
+
+void add_gui_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("gui", "Open the interactive app (also: `empowered` with no arguments)");
+  auto f = std::make_shared<GuiFlags>();
+  f->config.add_to(*cmd);
+  cmd->add_option("--size", f->size, "window size WIDTHxHEIGHT")->capture_default_str();
+  cmd->add_flag("--paused", f->paused, "start with learning paused");
+  cmd->add_option("--output-dir", f->output_dir, "where screenshots go")->capture_default_str();
+  cmd->add_option("--config-dir", f->config_dir, "where imgui.ini (the layout) lives; default $XDG_CONFIG_HOME/empowered-skills");
+  // Test hooks (end-to-end test, benchmark)
+  cmd->add_option("--screenshot", f->screenshot, "write the whole window to this PNG at the last frame");
+  cmd->add_option("--quit-after-frames", f->quit_after_frames, "close after this many frames");
+  cmd->add_flag("--no-vsync", f->no_vsync, "do not wait for the display (frame-time benchmark)");
+  cmd->add_flag("--frame-times", f->frame_times, "print median and 95th percentile frame time on exit");
+  cmd->callback([f] {
+    const int status = run_gui(*f);
+    if (status != 0) throw CLI::RuntimeError(status);
+  });
+}
+
+int run_default_gui() {
+  GuiFlags f;
+  return run_gui(f);
+}
+
+}  // namespace es::app

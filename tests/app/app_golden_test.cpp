@@ -1,0 +1,55 @@
+// Whole-window goldens of the app at fixed states: learners paused after a given number of
+// iterations, a fixed number of frames at a fixed time step, the default layout (no imgui.ini)
+// and no frame-time readout. Compared with tests/ui/golden.hpp's tolerance scheme.
+#include <gtest/gtest.h>
+
+#include "tests/app/headless_app.hpp"
+#include "tests/ui/golden.hpp"
+
+namespace es::app::testing {
+namespace {
+
+void step_all(HeadlessApp& h, int iterations) {
+  for (int i = 0; i < iterations; ++i) h.state().learners.step();
+  for (int k = 0; k < h.state().learners.size(); ++k) {
+    ASSERT_TRUE(h.state().learners.at(k).wait_for_iteration(iterations, std::chrono::seconds(120)));
+  }
+}
+
+void expect_golden(HeadlessApp& h, const std::string& name) {
+  h.frame(12);  // pictures redrawn for the final snapshots, replay at a fixed point
+  const ui::Image img = h.screenshot();
+  if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
+  const std::string msg = ui::testing::check_golden(name, img, {6, 0.003});
+  EXPECT_TRUE(msg.empty()) << msg;
+}
+
+TEST(AppGolden, ReacherEmpoweredAfterThreeIterations) {
+  AppOptions o = test_options("reacher", 30);
+  o.config.algorithm = "empowered";
+  o.config.update.beta = 1000;
+  HeadlessApp h(std::move(o));
+  step_all(h, 3);
+  expect_golden(h, "app_reacher");
+}
+
+TEST(AppGolden, TableTennisAfterTwoIterations) {
+  AppOptions o = test_options("table-tennis", 20);
+  o.config.algorithm = "reps";
+  HeadlessApp h(std::move(o));
+  step_all(h, 2);
+  expect_golden(h, "app_table_tennis");
+}
+
+TEST(AppGolden, CompareRepsWithEmpowered) {
+  AppOptions o = test_options("reacher", 30);
+  o.config.algorithm = "reps";
+  HeadlessApp h(std::move(o));
+  ASSERT_TRUE(h.state().learners.add("empowered", 1000));
+  h.state().learners.set_active(1);
+  step_all(h, 4);
+  expect_golden(h, "app_compare");
+}
+
+}  // namespace
+}  // namespace es::app::testing

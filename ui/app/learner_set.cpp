@@ -1,0 +1,86 @@
+#include "ui/app/learner_set.hpp"
+
+#include <cstdio>
+
+namespace es::app {
+
+LearnerSet::LearnerSet(ExperimentConfig config, bool start_paused) : paused_(start_paused) {
+  learners_.push_back({make(std::move(config)), ui::series_color(0)});
+}
+
+std::unique_ptr<LearningSession> LearnerSet::make(ExperimentConfig c) const {
+  auto s = std::make_unique<LearningSession>(std::move(c), paused_);
+  if (rate_ > 0) s->set_rate_limit(rate_);
+  return s;
+}
+
+void LearnerSet::set_active(int i) {
+  if (i >= 0 && i < size()) active_ = i;
+}
+
+bool LearnerSet::add(const std::string& algorithm, double beta) {
+  if (size() >= kMaxLearners) return false;
+  ExperimentConfig c = active_snapshot()->config;
+  c.algorithm = algorithm;
+  c.update.beta = beta;
+  // Colours follow the position, as in the renderer's curves (series_color(index)).
+  learners_.push_back({make(c), ui::series_color(size())});
+  reset(c.seed);
+  return true;
+}
+
+void LearnerSet::remove(int i) {
+  if (size() <= 1 || i < 0 || i >= size()) return;
+  learners_.erase(learners_.begin() + i);
+  for (int k = 0; k < size(); ++k) learners_[static_cast<std::size_t>(k)].color = ui::series_color(k);
+  if (active_ >= size()) active_ = size() - 1;
+}
+
+void LearnerSet::set_task(const std::string& task) {
+  for (auto& l : learners_) {
+    ExperimentConfig c = l.session->snapshot()->config;
+    if (c.task == task) continue;
+    c.task = task;
+    c.task_options = nlohmann::json::object();
+    c.outcome.clear();  // the new task's default space
+    l.session.reset();  // join the old thread before starting the new one
+    l.session = make(std::move(c));
+  }
+}
+
+void LearnerSet::replace_active(std::unique_ptr<LearningSession> session) {
+  learners_[static_cast<std::size_t>(active_)].session = std::move(session);
+}
+
+void LearnerSet::set_task_options(const nlohmann::json& options) {
+  for (auto& l : learners_) l.session->set_task_options(options);
+}
+void LearnerSet::set_outcome(const std::string& name) {
+  for (auto& l : learners_) l.session->set_outcome(name);
+}
+void LearnerSet::set_samples(int samples) {
+  for (auto& l : learners_) l.session->set_samples(samples);
+}
+void LearnerSet::set_paused(bool paused) {
+  paused_ = paused;
+  for (auto& l : learners_) l.session->set_paused(paused);
+}
+void LearnerSet::set_rate_limit(double per_second) {
+  rate_ = per_second;
+  for (auto& l : learners_) l.session->set_rate_limit(per_second);
+}
+void LearnerSet::step() {
+  for (auto& l : learners_) l.session->step();
+}
+void LearnerSet::reset(std::uint64_t seed) {
+  for (auto& l : learners_) l.session->reset(seed);
+}
+
+std::string LearnerSet::label(const ExperimentConfig& c) {
+  if (c.algorithm != "empowered") return c.algorithm;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "empowered, \xce\xb2 = %g", c.update.beta);
+  return buf;
+}
+
+}  // namespace es::app

@@ -1,0 +1,102 @@
+#include "ui/app/outcome_panel.hpp"
+
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "ui/app/snapshot_views.hpp"
+#include "ui/draw/plot.hpp"
+#include "ui/views/outcome_view.hpp"
+
+namespace es::app {
+
+namespace {
+
+constexpr int kCells = 80;
+
+// u(o) on a grid over the visible box, normalised to [0, 1] for the colour map.
+void draw_utility(ui::DrawList& dl, const FeedbackModel& model, const ui::Camera2D& cam) {
+  const Eigen::Vector2d lo = cam.lo(), hi = cam.hi();
+  Mat grid(kCells * kCells, 2);
+  for (int j = 0; j < kCells; ++j) {
+    for (int i = 0; i < kCells; ++i) {
+      grid(j * kCells + i, 0) = lo.x() + (i + 0.5) * (hi.x() - lo.x()) / kCells;
+      grid(j * kCells + i, 1) = lo.y() + (j + 0.5) * (hi.y() - lo.y()) / kCells;
+    }
+  }
+  const Vec u = model.utility(grid);
+  const double a = u.minCoeff(), b = u.maxCoeff();
+  const double span = b > a ? b - a : 1.0;
+  const double wx = (hi.x() - lo.x()) / kCells, wy = (hi.y() - lo.y()) / kCells;
+  dl.begin_layer(cam.transform(), cam.viewport);
+  for (int j = 0; j < kCells; ++j) {
+    for (int i = 0; i < kCells; ++i) {
+      const float x0 = static_cast<float>(lo.x() + i * wx), y0 = static_cast<float>(lo.y() + j * wy);
+      const ui::Color c = ui::viridis((u[j * kCells + i] - a) / span).with_alpha(200);
+      dl.rect_filled(x0, y0, x0 + static_cast<float>(wx), y0 + static_cast<float>(wy), c);
+    }
+  }
+}
+
+void draw_others(ui::DrawList& dl, AppState& st, const ui::Camera2D& cam, int cols) {
+  dl.begin_layer(cam.transform(), cam.viewport);
+  for (int k = 0; k < st.learners.size(); ++k) {
+    if (k == st.learners.active_index()) continue;
+    const auto o = st.learners.at(k).snapshot();
+    if (!o->last || o->last->outcomes.cols() != cols || cols != 2) continue;
+    const ui::Color c = st.learners.color(k);
+    for (Eigen::Index i = 0; i < o->last->outcomes.rows(); ++i) {
+      dl.point(Eigen::Vector2f(static_cast<float>(o->last->outcomes(i, 0)), static_cast<float>(o->last->outcomes(i, 1))),
+               c, 6.0f, ui::colors::kWhite);
+    }
+  }
+}
+
+}  // namespace
+
+void draw_outcome_panel(AppState& st) {
+  const Snapshot& s = *st.frame_snapshot;
+  ImGui::Begin("Outcomes");
+  int mode = static_cast<int>(st.settings.heatmap);
+  ImGui::RadioButton("density p(o)", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("learned utility", &mode, 1);
+  st.remember("heatmap_utility");
+  ImGui::SameLine();
+  ImGui::RadioButton("none", &mode, 2);
+  st.settings.heatmap = static_cast<HeatmapMode>(mode);
+  if (st.learners.size() > 1) {
+    ImGui::SameLine();
+    ImGui::Checkbox("others", &st.settings.show_compare_outcomes);
+  }
+
+  ui::OutcomeViewData d = outcome_data(s);
+  const bool two_d = !d.finite && d.points.cols() == 2;
+  const auto& fb = s.feedback;
+  const bool utility = st.settings.heatmap == HeatmapMode::kUtility && two_d && fb && !fb->events().empty() &&
+                       fb->space_name() == s.outcome;
+  if (st.settings.heatmap != HeatmapMode::kDensity) d.update.reset();
+  if (utility) d.title += "  (utility of your rankings)";
+
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
+  const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const std::uint64_t view = Key().add(mode).add(st.settings.show_compare_outcomes).add(st.learners.size()).value();
+  Key data;
+  data.add(&s).add(fb.get());
+  for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.at(k).snapshot().get());
+  if (st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
+    ui::DrawList dl;
+    if (utility) draw_utility(dl, *fb, cam);
+    ui::OutcomeView::draw(dl, d, cam, panel);
+    if (st.settings.show_compare_outcomes && st.learners.size() > 1) draw_others(dl, st, cam, static_cast<int>(d.points.cols()));
+    st.outcomes.render(*st.debug_draw, dl, w, h, view, data.value(), st.time);
+    st.data_redraw_done |= st.outcomes.last_redraw_was_data();
+  }
+  st.outcomes.image();
+  st.remember("outcomes");
+  ImGui::End();
+}
+
+}  // namespace es::app

@@ -1,0 +1,34 @@
+#include "ui/app/plots_panel.hpp"
+
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "ui/app/snapshot_views.hpp"
+#include "ui/views/curves_view.hpp"
+
+namespace es::app {
+
+void draw_plots_panel(AppState& st) {
+  ImGui::Begin("Plots");
+  std::vector<std::shared_ptr<const Snapshot>> snaps;
+  Key key;
+  for (int k = 0; k < st.learners.size(); ++k) {
+    snaps.push_back(st.learners.at(k).snapshot());
+    key.add(snaps.back().get());
+  }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
+  const std::uint64_t view = Key().add(st.learners.size()).value();
+  if (st.curves.due(view, key.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    ui::CurvesData data = curves_data(snaps);
+    ui::DrawList dl;
+    ui::CurvesView::draw(dl, data, ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
+    st.curves.render(*st.debug_draw, dl, w, h, view, key.value(), st.time);
+    st.data_redraw_done |= st.curves.last_redraw_was_data();
+  }
+  st.curves.image();
+  ImGui::End();
+}
+
+}  // namespace es::app

@@ -1,0 +1,221 @@
+#include "ui/app/scene_panel.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <imgui.h>
+
+#include "ui/app/snapshot_views.hpp"
+#include "ui/views/reacher_view.hpp"
+#include "ui/views/table_tennis_view.hpp"
+#include "ui/views/table_top_view.hpp"
+
+namespace es::app {
+
+namespace {
+
+constexpr ui::Color kSelection = ui::Color::rgb(0xff7f0e);
+
+void reacher_toolbar(AppState& st) {
+  auto tool = [&](const char* label, SceneTool t, const char* name) {
+    if (ImGui::RadioButton(label, st.settings.tool == t)) st.settings.tool = t;
+    st.remember(name);
+    ImGui::SameLine();
+  };
+  tool("drag", SceneTool::kSelect, "tool_select");
+  tool("+ circle", SceneTool::kAddCircle, "tool_circle");
+  tool("+ box", SceneTool::kAddBox, "tool_box");
+  tool("target", SceneTool::kMoveTarget, "tool_target");
+  ImGui::BeginDisabled(st.editor.selected() < 0);
+  if (ImGui::SmallButton("delete")) {
+    if (auto o = st.editor.remove(st.editor.selected())) st.learners.set_task_options(*o);
+  }
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+    ImGui::SetTooltip("Delete the selected obstacle (or right-click it, or press Delete)");
+  }
+}
+
+// Keeps the view still while the target is dragged: the camera is fitted with the default
+// target, not the edited one.
+ui::Camera2D reacher_camera(const ui::ReacherSceneData& d, const ui::Rect& panel) {
+  ui::ReacherSceneData fit;
+  if (!d.samples.empty()) {
+    fit.samples.push_back(d.samples[0]);
+    fit.samples[0].target = Eigen::Vector2d(4.5, 0.0);
+  }
+  return ui::ReacherView::default_camera(fit, panel);
+}
+
+void draw_selection(ui::DrawList& dl, const ui::Camera2D& cam, const ReacherEditor& ed) {
+  dl.begin_layer(cam.transform(), cam.viewport);
+  const int i = ed.selected();
+  if (i < 0 || i >= static_cast<int>(ed.obstacles().size())) return;
+  const ReacherObstacle& o = ed.obstacles()[static_cast<std::size_t>(i)];
+  const float px = static_cast<float>(1.0 / cam.pixels_per_unit.x());
+  const Eigen::Vector2f c = o.center.cast<float>();
+  if (o.shape == ReacherObstacle::Shape::kCircle) {
+    dl.circle_outline(c, static_cast<float>(o.radius) + 4 * px, kSelection, 2.5f);
+  } else {
+    const float r = static_cast<float>(o.half_extents.norm()) + 4 * px;
+    dl.circle_outline(c, r, kSelection, 2.0f);
+  }
+}
+
+void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
+  st.editor.sync(s.task ? s.task->options() : nlohmann::json());
+  ui::ReacherSceneData d = reacher_scene(s);
+  for (auto& t : d.samples) {  // edits show at once; the arms follow at the next iteration
+    t.obstacles = st.editor.obstacles();
+    t.target = st.editor.target();
+  }
+  const int n = static_cast<int>(d.samples.size());
+  const int sel = n ? std::clamp(st.selected_sample, 0, n - 1) : -1;
+  int step = -1;
+  if (sel >= 0 && st.settings.replay) {
+    const auto& t = d.samples[static_cast<std::size_t>(sel)];
+    const int steps = static_cast<int>(t.joints.size());
+    step = std::min(steps - 1, static_cast<int>(st.replay_time / std::max(1e-3, t.dt)));
+    if (st.replay_time > steps * t.dt + 0.6) st.replay_time = 0;  // loop with a short rest
+  }
+  d.overlay_final = st.settings.overlay_samples;
+  d.animated = st.settings.replay || !st.settings.overlay_samples ? sel : -1;
+  d.step = step;
+
+  const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const ui::Camera2D cam = reacher_camera(d, panel);
+
+  // Mouse: the image was just placed; its top-left is the panel's origin.
+  const ImVec2 origin = ImGui::GetItemRectMin();
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const Eigen::Vector2d world = cam.to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
+  const double tol = 4.0 / cam.pixels_per_unit.x();
+  if (ImGui::IsItemHovered()) {
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      if (auto o = st.editor.press(world, st.settings.tool, tol)) st.learners.set_task_options(*o);
+    }
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
+      if (auto o = st.editor.remove(st.editor.hit(world, tol))) st.learners.set_task_options(*o);
+    }
+    if (st.editor.hit(world, tol) != ReacherEditor::kNone) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+  }
+  if (st.editor.dragging()) {
+    if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+      st.editor.drag(world);
+    } else if (auto o = st.editor.release()) {
+      st.learners.set_task_options(*o);
+    }
+  }
+  if (ImGui::IsWindowFocused() && st.editor.selected() >= 0 && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Delete))) {
+    if (auto o = st.editor.remove(st.editor.selected())) st.learners.set_task_options(*o);
+  }
+
+  Key key;
+  key.add(w).add(h).add(d.overlay_final).add(d.animated).add(d.step).add(st.editor.selected());
+  key.add(st.editor.target());
+  for (const auto& o : st.editor.obstacles()) key.add(o.center);
+  const std::uint64_t data = Key().add(&s).value();
+  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    ui::DrawList dl;
+    ui::ReacherView::draw(dl, d, cam, panel);
+    draw_selection(dl, cam, st.editor);
+    st.scene.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
+    st.data_redraw_done |= st.scene.last_redraw_was_data();
+  }
+}
+
+void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
+  ui::TableTennisSceneData d = table_tennis_scene(s);
+  const int n = static_cast<int>(d.samples.size());
+  const int sel = n ? std::clamp(st.selected_sample, 0, n - 1) : -1;
+  int step = -1;
+  if (sel >= 0 && st.settings.replay) {
+    const auto& t = d.samples[static_cast<std::size_t>(sel)];
+    const int steps = static_cast<int>(t.ball_path.size());
+    step = std::min(steps - 1, static_cast<int>(st.replay_time / std::max(1e-3, t.dt)));
+    if (st.replay_time > steps * t.dt + 0.6) st.replay_time = 0;
+  }
+  d.show_paths = st.settings.overlay_samples;
+  d.animated = sel;
+  d.step = step;
+  const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const bool top = st.settings.tt_camera == TableTennisCamera::kTop;
+  if (!st.orbit_initialised) {
+    st.orbit = ui::TableTennisView::default_camera(panel);
+    st.orbit_initialised = true;
+  }
+  st.orbit.viewport = ui::TableTennisView::default_camera(panel).viewport;
+  if (!top && ImGui::IsItemHovered()) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) st.orbit.orbit(-io.MouseDelta.x * 0.01, io.MouseDelta.y * 0.01);
+    if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) st.orbit.pan_pixels({io.MouseDelta.x, io.MouseDelta.y});
+    if (io.MouseWheel != 0) st.orbit.zoom(std::pow(0.9, io.MouseWheel));
+  }
+  Key key;
+  key.add(w).add(h).add(d.show_paths).add(d.animated).add(top);
+  key.add(st.orbit.yaw).add(st.orbit.pitch).add(st.orbit.distance).add(st.orbit.target);
+  // The 3-D scene is costly under llvmpipe: its replay advances at the live redraw rate.
+  const std::uint64_t data = Key().add(&s).add(d.step).value();
+  if (st.scene_3d.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ui::DrawList dl;
+    if (top) {
+      ui::TableTopView::draw(dl, d, ui::TableTopView::default_camera(d, panel), panel);
+    } else {
+      ui::TableTennisView::draw(dl, d, st.orbit, panel);
+    }
+    st.scene_3d.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
+    st.data_redraw_done |= st.scene_3d.last_redraw_was_data();
+    st.scene_3d.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+}  // namespace
+
+void draw_scene_panel(AppState& st) {
+  const Snapshot& s = *st.frame_snapshot;
+  ImGui::Begin("Scene");
+  const bool reacher = s.config.task == "reacher";
+  ImGui::Checkbox("all samples", &st.settings.overlay_samples);
+  st.remember("overlay");
+  ImGui::SameLine();
+  ImGui::Checkbox("replay selected", &st.settings.replay);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(70);
+  ImGui::SliderFloat("speed", &st.settings.replay_speed, 0.1f, 3.0f, "%.1fx");
+  ImGui::SameLine();
+  if (reacher) {
+    ImGui::NewLine();  // the editing tools get their own row at 1280 x 720
+    ImGui::TextDisabled("edit:");
+    ImGui::SameLine();
+    reacher_toolbar(st);
+  } else {
+    int cam = static_cast<int>(st.settings.tt_camera);
+    ImGui::RadioButton("3-D", &cam, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("top", &cam, 1);
+    st.settings.tt_camera = static_cast<TableTennisCamera>(cam);
+  }
+  st.replay_time += ImGui::GetIO().DeltaTime * st.settings.replay_speed;
+
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
+  // The image goes first (last frame's picture, same size unless resized) so that its rectangle
+  // is known for mouse handling; the picture is redrawn below if anything changed.
+  ViewCanvas& canvas = reacher ? st.scene : st.scene_3d;
+  if (canvas.ready() && canvas.width() == w && canvas.height() == h) {
+    canvas.image();
+  } else {
+    ImGui::Dummy(ImVec2(static_cast<float>(w), static_cast<float>(h)));
+  }
+  st.remember("scene");
+  if (reacher) {
+    reacher_scene_view(st, s, w, h);
+  } else {
+    table_tennis_scene_view(st, s, w, h);
+  }
+  ImGui::End();
+}
+
+}  // namespace es::app
