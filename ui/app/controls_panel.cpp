@@ -194,10 +194,12 @@ void files_section(AppState& st) {
   ImGui::InputText("##export", &st.export_dir);
   ImGui::SameLine();
   if (ImGui::Button("Export")) export_run(st);
+  st.remember("export");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Writes a run directory for `empowered export` and `figures`");
   ImGui::TextUnformatted("screenshot:");
   ImGui::SameLine();
   if (ImGui::Button("viewport")) screenshot_viewport(st);
+  st.remember("shot_viewport");
   ImGui::SameLine();
   if (ImGui::Button("window (F12)")) request_window_screenshot(st);
 }
