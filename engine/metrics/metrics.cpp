@@ -45,7 +45,9 @@ double outcome_entropy_knn(const Mat& outcomes, int k) {
     // Coincident outcomes would give log 0; floor at a distance far below any physical spread.
     sum_log += std::log(std::max(dist[static_cast<std::size_t>(k - 1)], 1e-300));
   }
-  const double log_unit_ball = d / 2 * std::log(std::numbers::pi) - std::lgamma(d / 2 + 1);
+  // tgamma, not lgamma: lgamma writes the global `signgam` and races between learner threads
+  // (found by ThreadSanitizer); outcome dimensions are small, so Gamma(d/2 + 1) is tiny.
+  const double log_unit_ball = d / 2 * std::log(std::numbers::pi) - std::log(std::tgamma(d / 2 + 1));
   return digamma(static_cast<double>(n)) - digamma(k) + log_unit_ball + d * sum_log / static_cast<double>(n);
 }
 
