@@ -51,5 +51,27 @@ TEST(AppGolden, CompareRepsWithEmpowered) {
   expect_golden(h, "app_compare");
 }
 
+TEST(AppGolden, RankViewAndLearnedUtility) {
+  AppOptions o = test_options("reacher", 30);
+  o.config.algorithm = "empowered";
+  o.config.update.beta = 1000;
+  HeadlessApp h(std::move(o));
+  step_all(h, 2);
+  h.frame(2);
+  h.click(h.at("rank_tab"));
+  h.click(h.at("rank_pick"));
+  h.click(h.at("rank_confirm"));
+  auto events = [](const Snapshot& s) { return s.feedback ? s.feedback->events().size() : std::size_t{0}; };
+  for (int i = 0; i < 2000 && events(*h.state().learners.active_snapshot()) != 1; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_EQ(events(*h.state().learners.active_snapshot()), 1u);
+  h.click(h.at("rank_pick"));
+  h.click(h.at("heatmap_utility"));
+  h.state().rank.mark_best(1);
+  h.state().rank.mark_worst(4);
+  expect_golden(h, "app_rank_utility");
+}
+
 }  // namespace
 }  // namespace es::app::testing

@@ -144,7 +144,7 @@ void compare_section(AppState& st) {
   static float add_beta = 1000.0f;
   for (int i = 0; i < st.learners.size(); ++i) {
     ImGui::PushID(i);
-    const auto snap = st.learners.at(i).snapshot();
+    const auto snap = st.learners.view(i);
     ImGui::ColorButton("##c", to_imgui(st.learners.color(i)), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
     ImGui::SameLine();
     const std::string label = LearnerSet::label(snap->config) + "  (it " + std::to_string(snap->iteration) + ")";

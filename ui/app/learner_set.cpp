@@ -5,13 +5,30 @@
 namespace es::app {
 
 LearnerSet::LearnerSet(ExperimentConfig config, bool start_paused) : paused_(start_paused) {
-  learners_.push_back({make(std::move(config)), ui::series_color(0)});
+  learners_.push_back({make(std::move(config)), ui::series_color(0), nullptr, nullptr});
 }
 
 std::unique_ptr<LearningSession> LearnerSet::make(ExperimentConfig c) const {
   auto s = std::make_unique<LearningSession>(std::move(c), paused_);
   if (rate_ > 0) s->set_rate_limit(rate_);
   return s;
+}
+
+std::shared_ptr<const Snapshot> LearnerSet::view(int i) {
+  Learner& l = learners_[static_cast<std::size_t>(i)];
+  auto s = l.session->snapshot();
+  if (s == l.raw) return l.shown;
+  const auto& prev = l.shown;
+  if (!s->last && prev && prev->last && s->iteration == prev->iteration && s->iteration > 0 &&
+      s->outcome == prev->outcome) {
+    auto merged = std::make_shared<Snapshot>(*s);
+    merged->last = prev->last;
+    l.shown = std::move(merged);
+  } else {
+    l.shown = s;
+  }
+  l.raw = std::move(s);
+  return l.shown;
 }
 
 void LearnerSet::set_active(int i) {
@@ -24,7 +41,7 @@ bool LearnerSet::add(const std::string& algorithm, double beta) {
   c.algorithm = algorithm;
   c.update.beta = beta;
   // Colours follow the position, as in the renderer's curves (series_color(index)).
-  learners_.push_back({make(c), ui::series_color(size())});
+  learners_.push_back({make(c), ui::series_color(size()), nullptr, nullptr});
   reset(c.seed);
   return true;
 }
@@ -45,11 +62,14 @@ void LearnerSet::set_task(const std::string& task) {
     c.outcome.clear();  // the new task's default space
     l.session.reset();  // join the old thread before starting the new one
     l.session = make(std::move(c));
+    l.raw = l.shown = nullptr;
   }
 }
 
 void LearnerSet::replace_active(std::unique_ptr<LearningSession> session) {
-  learners_[static_cast<std::size_t>(active_)].session = std::move(session);
+  Learner& l = learners_[static_cast<std::size_t>(active_)];
+  l.session = std::move(session);
+  l.raw = l.shown = nullptr;
 }
 
 void LearnerSet::set_task_options(const nlohmann::json& options) {

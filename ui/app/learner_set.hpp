@@ -15,6 +15,9 @@ namespace es::app {
 struct Learner {
   std::unique_ptr<LearningSession> session;
   ui::Color color;
+  // What the UI shows (see LearnerSet::view): the session's snapshot, or a copy of it that keeps
+  // the previous snapshot's samples.
+  std::shared_ptr<const Snapshot> raw, shown;
 };
 
 class LearnerSet {
@@ -30,7 +33,11 @@ class LearnerSet {
   int active_index() const { return active_; }
   void set_active(int i);
   LearningSession& active() { return at(active_); }
-  std::shared_ptr<const Snapshot> active_snapshot() const { return at(active_).snapshot(); }
+  // The snapshot to draw for learner i. A command applied while paused publishes a snapshot
+  // without samples (`last` empty); the iteration's samples are still the latest, so the view
+  // keeps them unless the learner was reset or its outcome space changed. UI thread only.
+  std::shared_ptr<const Snapshot> view(int i);
+  std::shared_ptr<const Snapshot> active_snapshot() { return view(active_); }
 
   // A new learner on the same task and seed (a copy of the active one's configuration with
   // `algorithm` and `beta`); every learner restarts so their curves line up. False at the cap.

@@ -42,7 +42,7 @@ void draw_others(ui::DrawList& dl, AppState& st, const ui::Camera2D& cam, int co
   dl.begin_layer(cam.transform(), cam.viewport);
   for (int k = 0; k < st.learners.size(); ++k) {
     if (k == st.learners.active_index()) continue;
-    const auto o = st.learners.at(k).snapshot();
+    const auto o = st.learners.view(k);
     if (!o->last || o->last->outcomes.cols() != cols || cols != 2) continue;
     const ui::Color c = st.learners.color(k);
     for (Eigen::Index i = 0; i < o->last->outcomes.rows(); ++i) {
@@ -76,7 +76,7 @@ void draw_outcome_panel(AppState& st) {
   const bool utility = st.settings.heatmap == HeatmapMode::kUtility && two_d && fb && !fb->events().empty() &&
                        fb->space_name() == s.outcome;
   if (st.settings.heatmap != HeatmapMode::kDensity) d.update.reset();
-  if (utility) d.title += "  (utility of your rankings)";
+  if (utility) d.title = "learned utility: " + s.outcome;
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
@@ -84,7 +84,7 @@ void draw_outcome_panel(AppState& st) {
   const std::uint64_t view = Key().add(mode).add(st.settings.show_compare_outcomes).add(st.learners.size()).value();
   Key data;
   data.add(&s).add(fb.get());
-  for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.at(k).snapshot().get());
+  for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
   if (st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
     const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
     ui::DrawList dl;

@@ -14,7 +14,7 @@ void draw_plots_panel(AppState& st) {
   std::vector<std::shared_ptr<const Snapshot>> snaps;
   Key key;
   for (int k = 0; k < st.learners.size(); ++k) {
-    snaps.push_back(st.learners.at(k).snapshot());
+    snaps.push_back(st.learners.view(k));
     key.add(snaps.back().get());
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();

@@ -100,10 +100,10 @@ void rank_tab(AppState& st, const Snapshot& s) {
     ImGui::SameLine();
     char label[160];
     if (same_iteration) {
-      std::snprintf(label, sizeof label, "%d.  sample %d   R %.4g   %s", p + 1, i, s.last->rewards[i],
+      std::snprintf(label, sizeof label, "%d. #%d  R %.3g  %s", p + 1, i, s.last->rewards[i],
                     outcome_text(s, i).c_str());
     } else {
-      std::snprintf(label, sizeof label, "%d.  sample %d", p + 1, i);
+      std::snprintf(label, sizeof label, "%d. #%d", p + 1, i);
     }
     if (ImGui::Selectable(label, same_iteration && st.selected_sample == i) && same_iteration) select_sample(st, i);
     st.remember("rank_row_" + std::to_string(p));
