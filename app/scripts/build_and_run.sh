@@ -11,7 +11,9 @@ if [ $# -gt 0 ]; then
 fi
 # Without a display there is no window to open: run the headless Table I demo instead.
 if [ -z "${DISPLAY:-}" ] || [ ! -e "$root/ui/app" ]; then
+  echo "no DISPLAY: running the headless Table I demo (the app, \`empowered gui\`, needs a display)" >&2
   cd "$root"
   exec "$root/build/app/empowered" table --preset assets/presets/reacher_table1.json --out out/table1
 fi
+# With a display: the interactive app (`empowered` with no arguments = `empowered gui`).
 exec "$root/build/app/empowered"

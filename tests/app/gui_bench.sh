@@ -19,6 +19,6 @@ for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sl
 export DISPLAY="$display"
 for task in reacher table-tennis; do
   line=$(XDG_CONFIG_HOME="$out" "$bin" gui --task "$task" --no-vsync --frame-times --quit-after-frames "$frames" \
-           --output-dir "$out" 2>/dev/null | grep '^frames')
+           --output-dir "$out" 2>/dev/null | grep -A1 '^frames')
   printf '%-13s %s\n' "$task" "$line"
 done
