@@ -17,6 +17,7 @@ struct GuiFlags {
   std::string size = "1280x720";
   std::string screenshot, config_dir, output_dir = "out/app";
   int quit_after_frames = -1;
+  float rate_cap = 0.0f;
   bool paused = false, no_vsync = false, frame_times = false;
 };
 
@@ -29,6 +30,7 @@ int run_gui(const GuiFlags& f) {
   if (f.config.preset.empty() && !f.config.beta) o.app.config.update.beta = 1000;
   o.app.start_paused = f.paused;
   o.app.settings.output_dir = f.output_dir;
+  o.app.settings.rate_cap = std::max(0.0f, f.rate_cap);
   if (std::sscanf(f.size.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width < 320 || o.height < 240) {
     throw InputError("--size must look like 1280x720 (at least 320x240), got '" + f.size + "'");
   }
@@ -47,6 +49,7 @@ void add_gui_command(CLI::App& app) {
   f->config.add_to(*cmd);
   cmd->add_option("--size", f->size, "window size WIDTHxHEIGHT")->capture_default_str();
   cmd->add_flag("--paused", f->paused, "start with learning paused");
+  cmd->add_option("--rate-cap", f->rate_cap, "at most this many iterations per second (0: as fast as possible)");
   cmd->add_option("--output-dir", f->output_dir, "where screenshots go")->capture_default_str();
   cmd->add_option("--config-dir", f->config_dir, "where imgui.ini (the layout) lives; default $XDG_CONFIG_HOME/empowered-skills");
   // Test hooks (end-to-end test, benchmark)

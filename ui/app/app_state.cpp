@@ -16,6 +16,7 @@ void Requested::settle(const Snapshot& s) {
 AppState::AppState(ExperimentConfig config, bool start_paused, AppSettings s)
     : settings(std::move(s)), learners(config, start_paused), seed(config.seed), paused(start_paused) {
   debug_draw = std::make_unique<ui::DebugDraw>();
+  if (settings.rate_cap > 0) learners.set_rate_limit(settings.rate_cap);
 }
 
 void AppState::message(std::string text, bool error) {
@@ -26,6 +27,10 @@ void AppState::message(std::string text, bool error) {
 }
 
 void AppState::warning(std::string text) {
+  if (!log.empty() && log.back().warning && log.back().text == text) {
+    ++log.back().repeats;
+    return;
+  }
   std::cerr << "warning: " << text << "\n";
   log.push_back({std::move(text), false, true});
   while (log.size() > 200) log.pop_front();

@@ -40,6 +40,7 @@ struct LogLine {
   std::string text;
   bool error = false;
   bool warning = false;  // the learners' own warnings (numerics), not failed actions
+  int repeats = 1;       // the same line again and again (a warning every iteration) is one line
 };
 
 struct AppState {

@@ -209,7 +209,11 @@ void log_section(AppState& st) {
   for (const LogLine& l : st.log) {
     if (l.error || l.warning) {
       ImGui::PushStyleColor(ImGuiCol_Text, l.error ? ImVec4(0.85f, 0.2f, 0.15f, 1) : ImVec4(0.75f, 0.45f, 0.0f, 1));
-      ImGui::TextWrapped("%s", l.text.c_str());
+      if (l.repeats > 1) {
+        ImGui::TextWrapped("%s (\xc3\x97%d)", l.text.c_str(), l.repeats);
+      } else {
+        ImGui::TextWrapped("%s", l.text.c_str());
+      }
       ImGui::PopStyleColor();
     } else {
       ImGui::TextWrapped("%s", l.text.c_str());
