@@ -1,5 +1,7 @@
 #include "ui/app/controls_panel.hpp"
 
+#include <algorithm>
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -234,7 +236,12 @@ void draw_controls_panel(AppState& st) {
   if (ImGui::CollapsingHeader("Compare", ImGuiTreeNodeFlags_DefaultOpen)) compare_section(st);
   if (ImGui::CollapsingHeader("Session and output", ImGuiTreeNodeFlags_DefaultOpen)) files_section(st);
   ImGui::PopItemWidth();
-  if (st.settings.show_frame_stats) ImGui::TextDisabled("frame %.2f ms", st.frame_ms);
+  if (st.settings.show_frame_stats) {
+    // Last redraw cost of each picture: where frame time goes under a software renderer.
+    ImGui::TextDisabled("frame %.1f ms", st.frame_ms);
+    ImGui::TextDisabled("redraws: scene %.1f, outcomes %.1f, plots %.1f ms",
+                        1e3 * std::max(st.scene.cost(), st.scene_3d.cost()), 1e3 * st.outcomes.cost(), 1e3 * st.curves.cost());
+  }
   log_section(st);
   ImGui::End();
 }

@@ -1,6 +1,7 @@
 #include "ui/app/outcome_panel.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include <imgui.h>
 
@@ -86,12 +87,14 @@ void draw_outcome_panel(AppState& st) {
   data.add(&s).add(fb.get());
   for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
   if (st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const auto t0 = std::chrono::steady_clock::now();
     const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
     ui::DrawList dl;
     if (utility) draw_utility(dl, *fb, cam);
     ui::OutcomeView::draw(dl, d, cam, panel);
     if (st.settings.show_compare_outcomes && st.learners.size() > 1) draw_others(dl, st, cam, static_cast<int>(d.points.cols()));
     st.outcomes.render(*st.debug_draw, dl, w, h, view, data.value(), st.time);
+    st.outcomes.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     st.data_redraw_done |= st.outcomes.last_redraw_was_data();
   }
   st.outcomes.image();

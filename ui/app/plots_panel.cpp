@@ -1,6 +1,7 @@
 #include "ui/app/plots_panel.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include <imgui.h>
 
@@ -21,10 +22,12 @@ void draw_plots_panel(AppState& st) {
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
   const std::uint64_t view = Key().add(st.learners.size()).value();
   if (st.curves.due(view, key.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const auto t0 = std::chrono::steady_clock::now();
     ui::CurvesData data = curves_data(snaps);
     ui::DrawList dl;
     ui::CurvesView::draw(dl, data, ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
     st.curves.render(*st.debug_draw, dl, w, h, view, key.value(), st.time);
+    st.curves.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     st.data_redraw_done |= st.curves.last_redraw_was_data();
   }
   st.curves.image();

@@ -117,10 +117,12 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   const std::uint64_t data = Key().add(&s).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const auto t0 = std::chrono::steady_clock::now();
     ui::DrawList dl;
     ui::ReacherView::draw(dl, d, cam, panel);
     draw_selection(dl, cam, st.editor);
     st.scene.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
+    st.scene.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     st.data_redraw_done |= st.scene.last_redraw_was_data();
   }
 }

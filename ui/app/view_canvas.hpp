@@ -41,6 +41,7 @@ class ViewCanvas {
   void set_cost(double seconds) { cost_ = seconds; }
   // True if the last render() was for new data only (not a new size or view).
   bool last_redraw_was_data() const { return last_was_data_; }
+  double cost() const { return cost_; }
   // ImGui::Image of the texture (GL's bottom-up rows flipped) at its pixel size.
   void image() const;
   bool ready() const { return target_ != nullptr; }
