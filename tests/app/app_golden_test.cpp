@@ -17,7 +17,8 @@ void step_all(HeadlessApp& h, int iterations) {
 }
 
 void expect_golden(HeadlessApp& h, const std::string& name) {
-  h.frame(12);  // pictures redrawn for the final snapshots, replay at a fixed point
+  h.frame(12);  // pictures redrawn for the final snapshots
+  h.settle();   // background builds done (the replay step differs: it is off in goldens)
   const ui::Image img = h.screenshot();
   if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
   const std::string msg = ui::testing::check_golden(name, img, {6, 0.003});

@@ -16,6 +16,7 @@ AppOptions test_options(const std::string& task, int samples) {
   o.config.update.beta = 0.0;
   o.start_paused = true;  // tests step the learners themselves: fixed states for goldens
   o.settings.show_frame_stats = false;
+  o.settings.replay = false;  // the replayed step would depend on how many frames a test ran
   o.settings.output_dir = std::string(ES_TEST_OUTPUT_DIR) + "/app";
   return o;
 }
@@ -96,6 +97,15 @@ void HeadlessApp::drag(ImVec2 from, ImVec2 to, int steps) {
   }
   io.MouseDown[0] = false;
   frame();
+}
+
+void HeadlessApp::settle() {
+  int idle = 0;
+  for (int i = 0; i < 2000 && idle < 8; ++i) {
+    frame();
+    idle = state().outcomes_job.busy() ? 0 : idle + 1;
+    if (idle == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 ui::Image HeadlessApp::screenshot() {

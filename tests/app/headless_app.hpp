@@ -33,6 +33,8 @@ class HeadlessApp {
   void click(ImVec2 p);                       // move, press, release over three frames
   void drag(ImVec2 from, ImVec2 to, int steps = 8);
   ui::Image screenshot();  // the whole window after one more frame
+  // Runs frames until no picture is being built in the background for a while (goldens).
+  void settle();
 
   // Polls `pred` on the active learner's snapshot (frames keep running) for up to `seconds`.
   template <class P>

@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include "ui/app/app_settings.hpp"
+#include "ui/app/async_draw.hpp"
 #include "ui/app/learner_set.hpp"
 #include "ui/app/rank_state.hpp"
 #include "ui/app/reacher_editor.hpp"
@@ -56,6 +57,7 @@ struct AppState {
   std::unique_ptr<ui::DebugDraw> debug_draw;
   // 2-D pictures antialias in their shaders (one sample); the 3-D table tennis scene needs MSAA.
   ViewCanvas scene{1}, scene_3d{2}, outcomes{1}, curves{1};
+  AsyncDrawList outcomes_job;  // declared after the canvases: joined before they go
   // Pictures are redrawn for new snapshots at most this often (see ViewCanvas::due).
   double live_redraw_interval = 1.0 / 15.0;
   double time = 0.0;  // seconds of UI time (sum of ImGui's DeltaTime)

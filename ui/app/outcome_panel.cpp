@@ -39,16 +39,17 @@ void draw_utility(ui::DrawList& dl, const FeedbackModel& model, const ui::Camera
   }
 }
 
-void draw_others(ui::DrawList& dl, AppState& st, const ui::Camera2D& cam, int cols) {
+struct Others {
+  Mat outcomes;
+  ui::Color color;
+};
+
+void draw_others(ui::DrawList& dl, const std::vector<Others>& others, const ui::Camera2D& cam) {
   dl.begin_layer(cam.transform(), cam.viewport);
-  for (int k = 0; k < st.learners.size(); ++k) {
-    if (k == st.learners.active_index()) continue;
-    const auto o = st.learners.view(k);
-    if (!o->last || o->last->outcomes.cols() != cols || cols != 2) continue;
-    const ui::Color c = st.learners.color(k);
-    for (Eigen::Index i = 0; i < o->last->outcomes.rows(); ++i) {
-      dl.point(Eigen::Vector2f(static_cast<float>(o->last->outcomes(i, 0)), static_cast<float>(o->last->outcomes(i, 1))),
-               c, 6.0f, ui::colors::kWhite);
+  for (const Others& o : others) {
+    for (Eigen::Index i = 0; i < o.outcomes.rows(); ++i) {
+      dl.point(Eigen::Vector2f(static_cast<float>(o.outcomes(i, 0)), static_cast<float>(o.outcomes(i, 1))), o.color, 6.0f,
+               ui::colors::kWhite);
     }
   }
 }
@@ -86,16 +87,27 @@ void draw_outcome_panel(AppState& st) {
   Key data;
   data.add(&s).add(fb.get());
   for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
-  if (st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
-    ui::DrawList dl;
-    if (utility) draw_utility(dl, *fb, cam);
-    ui::OutcomeView::draw(dl, d, cam, panel);
-    if (st.settings.show_compare_outcomes && st.learners.size() > 1) draw_others(dl, st, cam, static_cast<int>(d.points.cols()));
-    st.outcomes.render(*st.debug_draw, dl, w, h, view, data.value(), st.time);
-    st.outcomes.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    st.data_redraw_done |= st.outcomes.last_redraw_was_data();
+  // Finished pictures first; then at most one build in flight.
+  if (st.outcomes_job.finish(st.outcomes, *st.debug_draw, st.time)) st.data_redraw_done = true;
+  if (!st.outcomes_job.busy() && st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval)) {
+    std::vector<Others> others;
+    if (st.settings.show_compare_outcomes && two_d) {
+      for (int k = 0; k < st.learners.size(); ++k) {
+        const auto o = st.learners.view(k);
+        if (k == st.learners.active_index() || !o->last || o->last->outcomes.cols() != 2) continue;
+        others.push_back({o->last->outcomes, st.learners.color(k)});
+      }
+    }
+    st.outcomes_job.start(
+        [d = std::move(d), fb, utility, others = std::move(others), panel] {
+          const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
+          ui::DrawList dl;
+          if (utility) draw_utility(dl, *fb, cam);
+          ui::OutcomeView::draw(dl, d, cam, panel);
+          draw_others(dl, others, cam);
+          return dl;
+        },
+        view, data.value(), w, h);
   }
   st.outcomes.image();
   st.remember("outcomes");
