@@ -11,7 +11,8 @@ jobs="${JOBS:-$(nproc)}"
 echo "== Release build and tests"
 cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$jobs"
-ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+# Benchmarks (label bench) are measurements, not tests: run them with `ctest -L bench` or `empowered bench`.
+ctest --test-dir "$root/build" --output-on-failure -j "$jobs" -LE bench
 
 echo "== engine tests under ASan + UBSan"
 # -O1 without debug info keeps the sanitizer builds short; Debug keeps Eigen's own assertions on

@@ -276,13 +276,17 @@ void LearningSession::run() {
       if (quit_) return;
       std::swap(c, pending_);
     }
-    std::vector<std::string> messages;
+    // Messages of commands applied while no iteration ran stay pending until the next iteration's
+    // snapshot, so a report is never lost between two snapshots.
+    std::vector<std::string> messages = std::move(unreported_);
+    unreported_.clear();
     const bool had_commands = !c.empty();
-    const bool reset = c.reset;
     apply(c, messages);
+    if (c.reset) last_.reset();
     const bool run_one = !paused_ || c.steps > 0;
     if (!run_one) {
-      if (had_commands) publish(reset ? std::nullopt : std::optional<IterationResult>(), std::move(messages));
+      if (had_commands) publish(last_, messages);
+      unreported_ = std::move(messages);
       continue;
     }
     if (max_rate_ > 0) {
@@ -292,7 +296,8 @@ void LearningSession::run() {
       std::unique_lock lock(mutex_);
       if (changed_.wait_until(lock, next, [&] { return quit_ || !pending_.empty(); })) {
         if (quit_) return;
-        if (c.steps > 1) pending_.steps += c.steps - 1;
+        pending_.steps += c.steps;  // this iteration did not run: keep its steps for the next pass
+        unreported_ = std::move(messages);
         continue;
       }
     }
@@ -309,7 +314,8 @@ void LearningSession::run() {
     IterationResult it = learner_->step(config_.update, pool_.get(), /*keep_traces=*/true, shaping);
     history_.push_back(it.metrics);
     for (const auto& w : it.report.warnings) messages.push_back(w);
-    publish(std::move(it), std::move(messages));
+    last_ = std::move(it);
+    publish(last_, std::move(messages));
   }
 }
 

@@ -122,6 +122,8 @@ class LearningSession {
   std::unique_ptr<ThreadPool> pool_;
   std::vector<IterationMetrics> history_;
   std::map<std::string, FeedbackModel> feedback_;  // one log per outcome space
+  std::optional<IterationResult> last_;            // kept in snapshots published for commands
+  std::vector<std::string> unreported_;            // messages not yet in an iteration's snapshot
   double alpha_ = 0.0;
   std::thread thread_;
 };
