@@ -17,22 +17,6 @@
 namespace es::app::bench {
 namespace {
 
-// Median over repeats; local so that this section does not depend on the shared helper's
-// link order.
-double median_seconds(const std::function<void()>& f, double min_seconds, int min_repeats = 5) {
-  using clock = std::chrono::steady_clock;
-  std::vector<double> times;
-  const auto start = clock::now();
-  while (static_cast<int>(times.size()) < min_repeats ||
-         std::chrono::duration<double>(clock::now() - start).count() < min_seconds) {
-    const auto t0 = clock::now();
-    f();
-    times.push_back(std::chrono::duration<double>(clock::now() - t0).count());
-  }
-  std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
-  return times[times.size() / 2];
-}
-
 }  // namespace
 
 void table_tennis_section(std::ostream& out, const BenchOptions& o) {
@@ -46,7 +30,7 @@ void table_tennis_section(std::ostream& out, const BenchOptions& o) {
   double rollout = 0.0;
   {
     std::size_t i = 0;
-    rollout = median_seconds([&] {
+    rollout = seconds_per_call([&] {
       task->rollout(thetas.row(static_cast<Eigen::Index>(i % 50)).transpose(), i, false);
       ++i;
     }, o.min_seconds, 50);
@@ -61,7 +45,7 @@ void table_tennis_section(std::ostream& out, const BenchOptions& o) {
 
   const Eigen::Isometry3d rest = task->arm().forward_kinematics(task->plan().q_rest).racket;
   auto bare_world = [&](int n_steps) {
-    return median_seconds([&] {
+    return seconds_per_call([&] {
       TableTennisWorld world(opt);
       world.set_ball(nominal_serve(opt));
       world.place_racket(rest);
@@ -79,10 +63,10 @@ void table_tennis_section(std::ostream& out, const BenchOptions& o) {
   ThreadPool pool(static_cast<std::size_t>(std::max(1, o.threads)));
   Learner learner(task, "reps", "landing-position", 50, 1, 0);
   UpdateSettings settings;
-  const double iteration = median_seconds([&] { learner.step(settings, &pool, false); }, o.min_seconds);
+  const double iteration = seconds_per_call([&] { learner.step(settings, &pool, false); }, o.min_seconds);
   Learner empowered(task, "empowered", "landing-position", 50, 1, 0);
   settings.beta = 100;
-  const double iteration_empowered = median_seconds([&] { empowered.step(settings, &pool, false); }, o.min_seconds);
+  const double iteration_empowered = seconds_per_call([&] { empowered.step(settings, &pool, false); }, o.min_seconds);
 
   out << std::fixed << std::setprecision(3);
   out << "table tennis (Bullet, " << opt.dt * 1e3 << " ms steps, median episode " << median_steps << " steps)\n";

@@ -17,7 +17,11 @@ namespace es {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".XXXXXX")).string();
+  // Built piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "literal" + string.
+  std::string name = path.filename().string();
+  name.insert(0, 1, '.');
+  name += ".XXXXXX";
+  std::string tmpl = (dir / name).string();
   const int fd = mkstemp(tmpl.data());
   if (fd < 0) {
     throw std::runtime_error("cannot create a temporary file for " + path.string() + ": " +

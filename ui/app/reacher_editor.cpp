@@ -1,30 +1,14 @@
 #include "ui/app/reacher_editor.hpp"
 
+#include "engine/tasks/reacher/reacher_task.hpp"
+
 #include <cmath>
 
 namespace es::app {
 
-nlohmann::json obstacle_json(const ReacherObstacle& o) {
-  if (o.shape == ReacherObstacle::Shape::kCircle) {
-    return {{"shape", "circle"}, {"center", {o.center.x(), o.center.y()}}, {"radius", o.radius}};
-  }
-  return {{"shape", "box"},
-          {"center", {o.center.x(), o.center.y()}},
-          {"half_extents", {o.half_extents.x(), o.half_extents.y()}},
-          {"angle", o.angle}};
-}
+nlohmann::json obstacle_json(const ReacherObstacle& o) { return obstacle_to_json(o); }
 
-ReacherObstacle obstacle_from(const nlohmann::json& j) {
-  ReacherObstacle o;
-  o.shape = j.value("shape", "circle") == "box" ? ReacherObstacle::Shape::kBox : ReacherObstacle::Shape::kCircle;
-  o.center = {j.at("center").at(0).get<double>(), j.at("center").at(1).get<double>()};
-  o.radius = j.value("radius", 0.2);
-  if (j.contains("half_extents")) {
-    o.half_extents = {j["half_extents"].at(0).get<double>(), j["half_extents"].at(1).get<double>()};
-  }
-  o.angle = j.value("angle", 0.0);
-  return o;
-}
+ReacherObstacle obstacle_from(const nlohmann::json& j) { return obstacle_from_json(j, "reacher obstacle"); }
 
 namespace {
 bool same_geometry(const nlohmann::json& a, const nlohmann::json& b) {

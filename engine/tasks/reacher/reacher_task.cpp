@@ -9,7 +9,6 @@
 #include "engine/core/json_options.hpp"
 
 namespace es {
-namespace {
 
 ReacherObstacle obstacle_from_json(const nlohmann::json& j, const std::string& context) {
   OptionReader r(j, context);
@@ -42,6 +41,8 @@ nlohmann::json obstacle_to_json(const ReacherObstacle& o) {
           {"half_extents", {o.half_extents.x(), o.half_extents.y()}},
           {"angle", o.angle}};
 }
+
+namespace {
 
 // Counts the steps at which some link overlaps an obstacle. Links are kinematic and obstacles
 // are dynamic sensors: Box2D only pairs bodies of which one is dynamic, and a sensor reports the
@@ -163,11 +164,12 @@ ReacherTask::ReacherTask(ReacherOptions options)
 
 std::vector<std::string> ReacherTask::parameter_names() const {
   std::vector<std::string> names;
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "literal" + string.
   for (int j = 0; j < options_.links; ++j) {
-    for (int b = 0; b < options_.basis; ++b) {
-      names.push_back("q" + std::to_string(j) + ".w" + std::to_string(b));
-    }
-    names.push_back("q" + std::to_string(j) + ".goal");
+    std::string joint = "q";
+    joint += std::to_string(j);
+    for (int b = 0; b < options_.basis; ++b) names.push_back(joint + ".w" + std::to_string(b));
+    names.push_back(joint + ".goal");
   }
   return names;
 }

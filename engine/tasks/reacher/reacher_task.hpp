@@ -45,6 +45,11 @@ struct ReacherOptions {
   nlohmann::json to_json() const;
 };
 
+// One obstacle of the reacher's "obstacles" option, both ways; parsing rejects unknown keys and
+// bad shapes with a message naming `context`.
+ReacherObstacle obstacle_from_json(const nlohmann::json& j, const std::string& context);
+nlohmann::json obstacle_to_json(const ReacherObstacle& o);
+
 class ReacherTask final : public Task {
  public:
   explicit ReacherTask(ReacherOptions options);
