@@ -72,7 +72,8 @@ DualEvaluation EmpoweredDual::evaluate(double eta, const Vec& mu, bool with_hess
       // the grid is thousands of rows and a fresh temporary per evaluation costs more than the
       // arithmetic.
       grid_work_.resize(grid_phi_.rows(), K);
-      grid_work_.noalias() = (grid_phi_.array().colwise() * ev.grid_density.array().sqrt()).matrix();
+      const Vec sqrt_q = ev.grid_density.cwiseSqrt();  // once per cell, not once per coefficient
+      grid_work_.noalias() = sqrt_q.asDiagonal() * grid_phi_;
       Mat cov_q(K, K);
       cov_q.setZero();
       cov_q.selfadjointView<Eigen::Lower>().rankUpdate(grid_work_.transpose());
@@ -88,6 +89,18 @@ DualEvaluation EmpoweredDual::evaluate(double eta, const Vec& mu, bool with_hess
     ev.hessian = Mat::Constant(1, 1, w.dot(ac.cwiseAbs2()) / eta);
   }
   return ev;
+}
+
+double EmpoweredDual::value(double eta, const Vec& mu) const {
+  const auto N = static_cast<double>(R_.size());
+  const Eigen::Index K = phi_.cols();
+  const Vec a = (K ? Vec(R_ + phi_ * mu) : R_) / eta;
+  double v = eta * epsilon_ + eta * (log_sum_exp(a, nullptr) - std::log(N));
+  if (K) {
+    const Vec b = -(grid_phi_ * mu) / beta_;
+    v += beta_ * (log_sum_exp(b, nullptr) + log_cell_volume_);
+  }
+  return v;
 }
 
 namespace {
@@ -170,7 +183,7 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
     if (h_ee > 0) H -= ev.hessian.block(1, 0, K, 1) * ev.hessian.block(0, 1, 1, K) / h_ee;
     const Vec diag = H.diagonal().cwiseAbs().cwiseMax(1e-300);
     bool accepted = false;
-    double accepted_t = 0.0;
+    double accepted_t = 0.0, progress = 0.0;
     for (int attempt = 0; attempt < 40 && !accepted; ++attempt) {
       Mat Hd = H;
       Hd.diagonal() += lambda * diag;
@@ -185,9 +198,10 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
       for (int ls = 0; ls < 30; ++ls, t *= 0.5) {
         const Vec mu_new = mu + t * step;
         const double eta_new = profile_eta(mu_new, eta);
-        const double value = evaluate(eta_new, mu_new, false).value;
+        const double value = this->value(eta_new, mu_new);
         ++sol.line_search_evaluations;
         if (std::isfinite(value) && value <= ev.value + 1e-4 * t * slope) {
+          progress = ev.value - value;
           mu = mu_new;
           eta = eta_new;
           ev = evaluate(eta, mu, true);
@@ -207,6 +221,14 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
       }
     }
     if (!accepted) break;  // no descent left at this precision
+    // Within a factor 10 of the tolerance and the value no longer changes in its last digits:
+    // the gradient is at round-off (sums over thousands of grid cells) and more steps only
+    // wander there. Measured: 2 of 75 reacher solves ran to the 500-step cap this way.
+    if (ev.gradient.tail(K).lpNorm<Eigen::Infinity>() < 10 * tolerance &&
+        progress <= 1e-14 * std::max(1.0, std::abs(ev.value))) {
+      ++it;
+      break;
+    }
   }
   sol.eta = eta;
   sol.mu = mu;

@@ -54,6 +54,8 @@ class EmpoweredDual {
 
   int feature_count() const { return static_cast<int>(phi_.cols()); }
   DualEvaluation evaluate(double eta, const Vec& mu, bool with_hessian = true) const;
+  // g(eta, mu) alone, bit for bit evaluate(eta, mu).value: what a line search needs.
+  double value(double eta, const Vec& mu) const;
   // Damped Newton on the analytic Hessian with backtracking, from (eta0, mu0).
   DualSolution solve(double eta0, const Vec& mu0, double tolerance = 1e-9, int max_iterations = 500) const;
   // Solves REPS' 1-D dual for eta (mu = 0, the outcome term ignored); a good warm start.

@@ -65,16 +65,15 @@ JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) c
   Vec y = y0, z = Vec::Zero(J), f(J), zd(J), psi(B);
   double x = 1.0, t = 0.0;
   const bool tabulated = table_.rows() == static_cast<Eigen::Index>(steps) * config_.substeps + 1;
-  int point = 0;  // integration point index into table_
+  if (tabulated) {
+    // The forcing term at every integration point is linear in the weights: one product with
+    // the tabulated activations, F = table (points x B) * (W^T diag(s)) (B x J), replaces the
+    // per-point sums.
+    RowMat F = table_ * (p.weights.transpose() * scale.asDiagonal());
+    integrate_tabulated(F, p.goal, gdot, y0, steps, out);
+    return out;
+  }
   auto forcing = [&](double xx) {
-    if (tabulated) {
-      for (int j = 0; j < J; ++j) {
-        double acc = 0.0;
-        for (int b = 0; b < B; ++b) acc += p.weights(j, b) * table_(point, b);
-        f[j] = acc * scale[j];
-      }
-      return;
-    }
     double sum = 0.0;
     for (int b = 0; b < B; ++b) {
       psi[b] = std::exp(-widths_[b] * (xx - centers_[b]) * (xx - centers_[b]));
@@ -111,10 +110,40 @@ JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) c
       }
       x += h * (-ax * x / tau);
       t += h;
-      ++point;
     }
   }
   return out;
+}
+
+void Dmp::integrate_tabulated(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
+                              JointTrajectory& out) const {
+  const int J = config_.joints, S = config_.substeps;
+  const double tau = config_.tau, T = config_.duration;
+  const double h = config_.dt / S;
+  const double az = alpha_z(), bz = beta_z();
+  const double inv_tau = 1.0 / tau;
+  // The same semi-implicit Euler recurrence as the general path, joint-vectorised.
+  Eigen::ArrayXd y = y0.array(), z = Eigen::ArrayXd::Zero(J), zd(J);
+  const Eigen::ArrayXd g = goal.array(), gd = gdot.array();
+  double t = 0.0;
+  int point = 0;
+  auto zdot = [&](double tt) {
+    zd = (az * (bz * (g - gd * (T - tt) - y) + tau * gd - z) + F.row(point).transpose().array()) * inv_tau;
+  };
+  for (int k = 0; k <= steps; ++k) {
+    zdot(t);
+    out.position.row(k) = y.matrix().transpose();
+    out.velocity.row(k) = (z * inv_tau).matrix().transpose();
+    out.acceleration.row(k) = (zd * inv_tau).matrix().transpose();
+    if (k == steps) break;
+    for (int s = 0; s < S; ++s) {
+      if (s > 0) zdot(t);
+      z += h * zd;
+      y += h * z * inv_tau;
+      t += h;
+      ++point;
+    }
+  }
 }
 
 DmpParameters Dmp::imitate(const JointTrajectory& demo, bool with_goal_velocity,

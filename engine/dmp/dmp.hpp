@@ -68,6 +68,11 @@ class Dmp {
                         double ridge = 1e-8) const;
 
  private:
+  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The tabulated path: F holds the forcing term (already scaled) at every integration point.
+  void integrate_tabulated(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
+                           JointTrajectory& out) const;
+
   DmpConfig config_;
   Vec centers_;  // in phase x
   Vec widths_;   // h_i

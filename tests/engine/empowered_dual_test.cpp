@@ -54,6 +54,9 @@ TEST(EmpoweredDual, GradientAndHessianMatchFiniteDifferences) {
       EXPECT_NEAR(ev.hessian(l, k), fdh[l], 1e-5 * (1 + std::abs(fdh[l]))) << "hessian " << l << "," << k;
     }
   }
+  // The line search's value-only path is the same number, bit for bit.
+  EXPECT_EQ(dual.value(eta, mu), ev.value);
+  EXPECT_EQ(dual.value(2 * eta, -mu), dual.evaluate(2 * eta, -mu, false).value);
   // Symmetric and positive semi-definite: the dual is convex.
   EXPECT_LT((ev.hessian - ev.hessian.transpose()).norm(), 1e-9 * ev.hessian.norm());
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Mat>(ev.hessian).eigenvalues().minCoeff(), -1e-9);

@@ -112,8 +112,13 @@ TEST(More, QuadraticFitRecoversAKnownModelWithHalvedCrossTerms) {
   Vec y(200);
   for (int i = 0; i < 200; ++i) {
     z.row(i) = rng.normal_vector(3).transpose();
-    const Vec zi = z.row(i).transpose();
-    y[i] = zi.dot(A * zi) + r.dot(zi) + 7.0;
+    // Written as sums: GCC 12 flags Eigen's vectorised dot of 3-vectors (-Warray-bounds, a false positive).
+    double quad = 0, lin = 0;
+    for (int a = 0; a < 3; ++a) {
+      lin += r[a] * z(i, a);
+      for (int b = 0; b < 3; ++b) quad += z(i, a) * A(a, b) * z(i, b);
+    }
+    y[i] = quad + lin + 7.0;
   }
   const QuadraticModel m = fit_quadratic(z, y, 1e-10);
   ASSERT_TRUE(m.ok);
