@@ -45,7 +45,7 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
     // drawn, so the generator advances exactly as REPS' does.
     const DualSolution sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta_, Vec());
     eta_ = sol.eta;
-    return fit_dual_solution(in, sol, report);
+    return fit_dual_solution(in, s, sol, report);
   }
 
   const Eigen::Index N = in.theta.rows();
@@ -93,7 +93,7 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
     sol.mu = Vec::Zero(phi.cols());
   }
   eta_ = sol.eta;
-  return fit_dual_solution(in, sol, report);
+  return fit_dual_solution(in, s, sol, report);
 }
 
 }  // namespace es

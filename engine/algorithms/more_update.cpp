@@ -125,7 +125,7 @@ Gaussian MoreUpdate::update(const UpdateInput& in, const UpdateSettings& s, Upda
   auto fall_back = [&](const std::string& why) {
     report.warnings.push_back("MORE: " + why + "; REPS step used instead");
     report.fallback = true;
-    return fit_dual_solution(in, EmpoweredDual(in.rewards, s.epsilon).solve(-1, Vec()), report);
+    return fit_dual_solution(in, s, EmpoweredDual(in.rewards, s.epsilon).solve(-1, Vec()), report);
   };
 
   QuadraticModel model = fit_quadratic(z, y, s.more_ridge);

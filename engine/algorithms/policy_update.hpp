@@ -17,6 +17,11 @@ namespace es {
 struct UpdateSettings {
   double epsilon = 1.0;  // KL bound
   double beta = 0.0;     // outcome-entropy trade-off (empowered)
+  // What keeps the weighted-ML estimate near the old policy (policy/kl_projection.hpp):
+  // "none" (the plain Sec. II-E estimate), "kl-projection" (back along the line to the old
+  // policy until KL <= epsilon) or "contraction-bound" (no direction shrinks faster than a
+  // KL-epsilon update shrinking all alike).
+  std::string wml_regularization = "none";
   int features = 20;     // K RBF centres
   int cells_2d = 64;     // midpoint grid per axis, 2-D outcomes
   int cells_1d = 512;    // midpoint grid, 1-D outcomes
@@ -48,6 +53,8 @@ struct UpdateReport {
   Vec weights;  // normalised
   double ess = 0.0;
   double kl = 0.0;         // KL(new || old) of the Gaussians
+  double wml_kl = 0.0;     // KL(weighted-ML estimate || old), before the KL projection
+  double step = 1.0;       // lambda of the KL projection (1: the estimate was kept)
   double sample_kl = 0.0;  // KL(w || uniform) on the samples
   int dual_iterations = 0;
   double gradient_norm = 0.0;

@@ -1,11 +1,13 @@
 #include "engine/algorithms/reps_update.hpp"
 
 #include "engine/algorithms/empowered_dual.hpp"
+#include "engine/policy/kl_projection.hpp"
 #include "engine/policy/weighted_ml.hpp"
 
 namespace es {
 
-Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateReport& report) {
+Gaussian fit_weighted_policy(const UpdateInput& in, const UpdateSettings& settings, const Vec& weights,
+                             UpdateReport& report) {
   report.weights = weights;
   report.ess = effective_sample_size(weights);
   auto fit = weighted_ml(in.theta, weights);
@@ -16,11 +18,20 @@ Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateRe
     return in.policy;
   }
   if (fit->repaired) report.warnings.push_back("covariance repaired to stay positive definite");
-  report.kl = fit->policy.kl_to(in.policy);
-  return fit->policy;
+  report.wml_kl = fit->policy.kl_to(in.policy);
+  report.kl = report.wml_kl;
+  report.step = 1.0;
+  if (settings.wml_regularization == "none") return fit->policy;
+  KlProjection projected = settings.wml_regularization == "kl-projection"
+                               ? project_onto_kl_bound(fit->policy, in.policy, settings.epsilon)
+                               : bound_contraction(fit->policy, in.policy, settings.epsilon);
+  report.kl = projected.kl;
+  report.step = projected.lambda;
+  return std::move(projected.policy);
 }
 
-Gaussian fit_dual_solution(const UpdateInput& in, const DualSolution& sol, UpdateReport& report) {
+Gaussian fit_dual_solution(const UpdateInput& in, const UpdateSettings& settings, const DualSolution& sol,
+                           UpdateReport& report) {
   report.eta = sol.eta;
   report.mu = sol.mu;
   report.dual = sol.value;
@@ -28,14 +39,14 @@ Gaussian fit_dual_solution(const UpdateInput& in, const DualSolution& sol, Updat
   report.gradient_norm = sol.gradient_norm;
   report.converged = sol.converged;
   report.sample_kl = sol.sample_kl;
-  return fit_weighted_policy(in, sol.weights, report);
+  return fit_weighted_policy(in, settings, sol.weights, report);
 }
 
 Gaussian RepsUpdate::update(const UpdateInput& in, const UpdateSettings& s, UpdateReport& report) {
   report.algorithm = name();
   const DualSolution sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta_, Vec());
   eta_ = sol.eta;
-  return fit_dual_solution(in, sol, report);
+  return fit_dual_solution(in, s, sol, report);
 }
 
 }  // namespace es

@@ -3,15 +3,18 @@
 
 namespace es {
 
-// Finishes a weight-based update: weighted ML (Sec. II-E) and the report's ESS and KL. Shared
-// by REPS, Empowered Skills and MORE's fallback. Returns the old policy (and records a
-// warning) if the weights are degenerate.
-Gaussian fit_weighted_policy(const UpdateInput& in, const Vec& weights, UpdateReport& report);
+// Finishes a weight-based update: weighted ML (Sec. II-E), projected back onto the KL bound
+// when settings.kl_projection asks for it, and the report's ESS and KL. Shared by REPS,
+// Empowered Skills and MORE's fallback. Returns the old policy (and records a warning) if the
+// weights are degenerate.
+Gaussian fit_weighted_policy(const UpdateInput& in, const UpdateSettings& settings, const Vec& weights,
+                             UpdateReport& report);
 
 struct DualSolution;
 // Records a solved dual in the report (eta, mu, value, convergence, sample KL), then fits the
 // new policy to its weights with fit_weighted_policy.
-Gaussian fit_dual_solution(const UpdateInput& in, const DualSolution& sol, UpdateReport& report);
+Gaussian fit_dual_solution(const UpdateInput& in, const UpdateSettings& settings, const DualSolution& sol,
+                           UpdateReport& report);
 
 // Episodic REPS: w_i ~ exp(R_i / eta), eta from the dual g(eta) = eta*eps + eta*log mean exp(R/eta).
 class RepsUpdate final : public PolicyUpdate {

@@ -25,6 +25,7 @@ void ExperimentConfig::apply_json(const nlohmann::json& j, const std::string& co
   threads = r.integer("threads", threads, 1);
   update.epsilon = r.positive("epsilon", update.epsilon);
   update.beta = r.non_negative("beta", update.beta);
+  update.wml_regularization = r.string("wml_regularization", update.wml_regularization);
   update.features = r.integer("features", update.features, 1);
   update.cells_2d = r.integer("cells_2d", update.cells_2d, 2);
   update.cells_1d = r.integer("cells_1d", update.cells_1d, 2);
@@ -54,6 +55,11 @@ void ExperimentConfig::validate() const {
   if (iterations < 1) bad("iterations must be at least 1");
   if (trials < 1) bad("trials must be at least 1");
   if (threads < 1) bad("threads must be at least 1");
+  if (update.wml_regularization != "none" && update.wml_regularization != "kl-projection" &&
+      update.wml_regularization != "contraction-bound") {
+    bad("wml_regularization must be \"none\", \"kl-projection\" or \"contraction-bound\" (got \"" +
+        update.wml_regularization + "\")");
+  }
   if (update.integration_domain != "fixed" && update.integration_domain != "adaptive") {
     bad("integration_domain must be \"fixed\" or \"adaptive\" (got \"" + update.integration_domain + "\")");
   }
@@ -72,6 +78,7 @@ nlohmann::json ExperimentConfig::to_json() const {
           {"threads", threads},
           {"epsilon", update.epsilon},
           {"beta", update.beta},
+          {"wml_regularization", update.wml_regularization},
           {"features", update.features},
           {"cells_2d", update.cells_2d},
           {"cells_1d", update.cells_1d},
