@@ -63,9 +63,19 @@ void add_table_command(CLI::App& app) {
     const std::string ctx = "table preset '" + *preset + "'";
     if (!j.is_object()) throw InputError(ctx + " must be a JSON object");
     for (const auto& [key, value] : j.items()) {
-      if (key != "title" && key != "base" && key != "rows" && key != "note") {
-        throw InputError(ctx + ": '" + key + "' is not a known key (known: title, base, rows, note)");
+      if (key != "title" && key != "base" && key != "rows" && key != "note" && key != "reward_divisor") {
+        throw InputError(ctx + ": '" + key + "' is not a known key (known: title, base, rows, note, reward_divisor)");
       }
+    }
+    // A preset that rescales the task's reward (beta is in reward units) divides the measured
+    // reward column by this to put it beside the paper's.
+    double reward_divisor = 1.0;
+    if (j.contains("reward_divisor")) {
+      const auto& d = j["reward_divisor"];
+      if (!d.is_number() || !(d.get<double>() > 0) || !std::isfinite(d.get<double>())) {
+        throw InputError(ctx + ": 'reward_divisor' must be a positive number");
+      }
+      reward_divisor = d.get<double>();
     }
     if (!j.contains("rows") || !j["rows"].is_array() || j["rows"].empty()) throw InputError(ctx + ": 'rows' must be a non-empty array");
     const ExperimentConfig base = ExperimentConfig::from_json(j.value("base", nlohmann::json::object()), ctx + ": base");
@@ -93,12 +103,14 @@ void add_table_command(CLI::App& app) {
     long total = 0;
     for (const auto& r : rows) total += static_cast<long>(r.config.trials) * r.config.iterations;
     ProgressBar bar("table", total, isatty(STDERR_FILENO));
-    std::vector<ExperimentResult> results;
-    for (const auto& r : rows) {
-      ExperimentHooks hooks;
-      hooks.on_iteration = [&bar] { bar.tick(); };
-      results.push_back(run_experiment(r.config, hooks));
-      write_run_directory(results.back(), (std::filesystem::path(*out) / "rows" / slug(r.label)).string());
+    std::vector<ExperimentConfig> configs;
+    for (const auto& r : rows) configs.push_back(r.config);
+    ExperimentHooks hooks;
+    hooks.on_iteration = [&bar] { bar.tick(); };
+    const int pool_threads = *threads > 0 ? *threads : base.threads;
+    const std::vector<ExperimentResult> results = run_experiments(configs, pool_threads, hooks);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      write_run_directory(results[i], (std::filesystem::path(*out) / "rows" / slug(rows[i].label)).string());
     }
     bar.finish();
 
@@ -113,16 +125,26 @@ void add_table_command(CLI::App& app) {
     std::ostringstream md;
     const std::string title = j.value("title", std::string("Results"));
     md << "### " << title << "\n\n";
-    md << "| row | policy entropy | (paper) | outcome entropy | (paper) | avg. reward | (paper) | outcome area | area / REPS |\n";
+    // Rewards of order ten (table tennis) need more digits than rewards of order thousands.
+    auto reward_digits = [](double x) { return std::abs(x) < 100 ? 2 : 1; };
+    std::string reward_header = "avg. reward";
+    if (reward_divisor != 1.0) {
+      char b[64];
+      std::snprintf(b, sizeof b, " (/%g)", reward_divisor);
+      reward_header += b;
+    }
+    md << "| row | policy entropy | (paper) | outcome entropy | (paper) | " << reward_header
+       << " | (paper) | outcome area | area / REPS |\n";
     md << "|---|---|---|---|---|---|---|---|---|\n";
-    nlohmann::json tj = {{"title", title}, {"preset", *preset}, {"rows", nlohmann::json::array()}};
-    double wall = 0;
+    nlohmann::json tj = {{"title", title}, {"preset", *preset}, {"reward_divisor", reward_divisor},
+                         {"rows", nlohmann::json::array()}};
+    const double wall = results.front().wall_seconds;  // the batch's
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = results[i];
       const std::string rctx = ctx + ": rows[" + std::to_string(i) + "]";
       auto paper = [&](const char* k, int digits) {
         const PaperCell c = paper_cell(rows[i].paper, k, rctx);
-        return c.present ? fmt(c.mean, c.std, digits) : std::string("–");
+        return c.present ? fmt(c.mean, c.std, digits >= 0 ? digits : reward_digits(c.mean)) : std::string("–");
       };
       const double ratio = reps_area > 0 ? r.outcome_area.mean / reps_area : std::nan("");
       char area[64], ratio_s[64];
@@ -130,18 +152,19 @@ void add_table_command(CLI::App& app) {
       std::snprintf(ratio_s, sizeof ratio_s, "%.3g", ratio);
       md << "| " << rows[i].label << " | " << fmt(r.policy_entropy.mean, r.policy_entropy.std, 2) << " | "
          << paper("policy_entropy", 2) << " | " << fmt(r.outcome_entropy.mean, r.outcome_entropy.std, 3) << " | "
-         << paper("outcome_entropy", 3) << " | " << fmt(r.reward.mean, r.reward.std, 1) << " | " << paper("reward", 1)
+         << paper("outcome_entropy", 3) << " | " << fmt(r.reward.mean / reward_divisor, r.reward.std / reward_divisor,
+                                      reward_digits(r.reward.mean / reward_divisor))
+         << " | " << paper("reward", -1)
          << " | " << area << " | " << ratio_s << " |\n";
       nlohmann::json row = summary_json(r);
       row["label"] = rows[i].label;
       row["paper"] = rows[i].paper;
       row["area_ratio_to_reps"] = std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json();
       tj["rows"].push_back(row);
-      wall += r.wall_seconds;
     }
     md << "\n" << rows.front().config.trials << " trials × " << rows.front().config.iterations << " iterations × "
        << rows.front().config.samples << " samples per row; mean ± std across trials of the last iteration; "
-       << "wall time " << static_cast<int>(wall + 0.5) << " s on " << rows.front().config.threads << " threads.\n";
+       << "wall time " << static_cast<int>(wall + 0.5) << " s on " << pool_threads << " threads.\n";
     tj["wall_seconds"] = wall;
     std::filesystem::create_directories(*out);
     write_file_atomically(std::filesystem::path(*out) / "table.md", md.str());

@@ -59,6 +59,8 @@ nlohmann::json dump_record(int trial, const ExperimentConfig& config, const Iter
           {"weights", to_json(u.weights)},
           {"kl", u.kl},
           {"sample_kl", u.sample_kl},
+          {"wml_kl", u.wml_kl},
+          {"kl_projection_step", u.step},
           {"dual_iterations", u.dual_iterations},
           {"dual_converged", u.converged},
           {"warnings", u.warnings},
@@ -70,47 +72,55 @@ nlohmann::json dump_record(int trial, const ExperimentConfig& config, const Iter
           {"cov_new", to_json(it.policy_after.cov())}};
 }
 
-ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
-                                std::vector<std::string>* dump_lines) {
-  config.validate();
-  const auto start = std::chrono::steady_clock::now();
-  std::shared_ptr<const Task> task = make_task(config.task, config.task_options);
+namespace {
+
+// One configuration's share of a batch: its task, its result slots and its dump lines.
+struct PreparedRun {
+  std::shared_ptr<const Task> task;
   ExperimentResult result;
-  result.config = config;
-  result.outcome = config.outcome.empty() ? find_task(config.task).default_outcome : config.outcome;
-  task->outcome_index(result.outcome);  // validate before spending time
-  result.trials.resize(static_cast<std::size_t>(config.trials));
-  std::vector<std::vector<std::string>> dumps(static_cast<std::size_t>(config.trials));
+  std::vector<std::vector<std::string>> dumps;
+  std::chrono::steady_clock::time_point start;
+};
 
-  const bool parallel_trials = config.trials >= config.threads;
-  ThreadPool pool(static_cast<std::size_t>(config.threads));
-  auto run_trial = [&](std::size_t t, ThreadPool* rollout_pool) {
-    Learner learner(task, config.algorithm, result.outcome, config.samples, config.seed, t);
-    TrialResult& tr = result.trials[t];
-    for (int i = 0; i < config.iterations; ++i) {
-      IterationResult it = learner.step(config.update, rollout_pool, false);
-      tr.curve.push_back(it.metrics);
-      tr.warnings += static_cast<int>(it.report.warnings.size());
-      if (dump_lines && hooks.dump) dumps[t].push_back(dump_record(static_cast<int>(t), config, it).dump());
-      if (i + 1 == config.iterations) {
-        tr.theta = std::move(it.theta);
-        tr.rewards = std::move(it.rewards);
-        tr.outcomes = std::move(it.outcomes);
-        tr.last_update = it.report;
-      }
-      if (hooks.on_iteration) hooks.on_iteration();
+PreparedRun prepare_run(const ExperimentConfig& config) {
+  config.validate();
+  PreparedRun run;
+  run.start = std::chrono::steady_clock::now();
+  run.task = make_task(config.task, config.task_options);
+  run.result.config = config;
+  run.result.outcome = config.outcome.empty() ? find_task(config.task).default_outcome : config.outcome;
+  run.task->outcome_index(run.result.outcome);  // validate before spending time
+  run.result.trials.resize(static_cast<std::size_t>(config.trials));
+  run.dumps.resize(static_cast<std::size_t>(config.trials));
+  return run;
+}
+
+void run_trial(PreparedRun& run, std::size_t t, ThreadPool* rollout_pool, const ExperimentHooks& hooks,
+               bool keep_dump) {
+  const ExperimentConfig& config = run.result.config;
+  Learner learner(run.task, config.algorithm, run.result.outcome, config.samples, config.seed, t);
+  TrialResult& tr = run.result.trials[t];
+  for (int i = 0; i < config.iterations; ++i) {
+    IterationResult it = learner.step(config.update, rollout_pool, false);
+    tr.curve.push_back(it.metrics);
+    tr.warnings += static_cast<int>(it.report.warnings.size());
+    if (keep_dump) run.dumps[t].push_back(dump_record(static_cast<int>(t), config, it).dump());
+    if (i + 1 == config.iterations) {
+      tr.theta = std::move(it.theta);
+      tr.rewards = std::move(it.rewards);
+      tr.outcomes = std::move(it.outcomes);
+      tr.last_update = it.report;
     }
-    tr.final_policy = learner.policy();
-  };
-  if (parallel_trials) {
-    pool.parallel_for(result.trials.size(), [&](std::size_t t) { run_trial(t, nullptr); });
-  } else {
-    for (std::size_t t = 0; t < result.trials.size(); ++t) run_trial(t, &pool);
+    if (hooks.on_iteration) hooks.on_iteration();
   }
-  if (dump_lines) {
-    for (auto& d : dumps) dump_lines->insert(dump_lines->end(), d.begin(), d.end());
-  }
+  tr.final_policy = learner.policy();
+}
 
+ExperimentResult finish_run(PreparedRun& run, std::vector<std::string>* dump_lines) {
+  if (dump_lines) {
+    for (auto& d : run.dumps) dump_lines->insert(dump_lines->end(), d.begin(), d.end());
+  }
+  ExperimentResult& result = run.result;
   std::vector<double> pe, oe, ok, rw, ar;
   for (const auto& tr : result.trials) {
     const auto& last = tr.curve.back();
@@ -125,8 +135,43 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const Experiment
   result.outcome_entropy_knn = mean_std(ok);
   result.reward = mean_std(rw);
   result.outcome_area = mean_std(ar);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+  return std::move(result);
+}
+
+}  // namespace
+
+ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
+                                std::vector<std::string>* dump_lines) {
+  PreparedRun run = prepare_run(config);
+  const bool keep_dump = dump_lines && hooks.dump;
+  ThreadPool pool(static_cast<std::size_t>(config.threads));
+  if (config.trials >= config.threads) {
+    pool.parallel_for(run.result.trials.size(), [&](std::size_t t) { run_trial(run, t, nullptr, hooks, keep_dump); });
+  } else {
+    for (std::size_t t = 0; t < run.result.trials.size(); ++t) run_trial(run, t, &pool, hooks, keep_dump);
+  }
+  return finish_run(run, dump_lines);
+}
+
+std::vector<ExperimentResult> run_experiments(const std::vector<ExperimentConfig>& configs, int threads,
+                                              const ExperimentHooks& hooks) {
+  std::vector<PreparedRun> runs;
+  runs.reserve(configs.size());
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (configuration, trial)
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    runs.push_back(prepare_run(configs[c]));
+    for (int t = 0; t < configs[c].trials; ++t) jobs.emplace_back(c, static_cast<std::size_t>(t));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ThreadPool pool(static_cast<std::size_t>(std::max(threads, 1)));
+  pool.parallel_for(jobs.size(), [&](std::size_t j) { run_trial(runs[jobs[j].first], jobs[j].second, nullptr, hooks, false); });
+  std::vector<ExperimentResult> results;
+  for (auto& run : runs) {
+    run.start = start;  // the rows share the batch's wall time
+    results.push_back(finish_run(run, nullptr));
+  }
+  return results;
 }
 
 nlohmann::json summary_json(const ExperimentResult& r) {

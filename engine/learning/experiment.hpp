@@ -55,6 +55,12 @@ struct ExperimentHooks {
 ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
                                 std::vector<std::string>* dump_lines = nullptr);
 
+// Runs every trial of several configurations (a table's rows) in one pool of `threads`
+// workers, one trial per job, so that no worker idles at a row's end. Each configuration's
+// numbers are those run_experiment gives it; wall_seconds is the whole batch's.
+std::vector<ExperimentResult> run_experiments(const std::vector<ExperimentConfig>& configs, int threads,
+                                              const ExperimentHooks& hooks);
+
 // The --dump record of one update.
 nlohmann::json dump_record(int trial, const ExperimentConfig& config, const IterationResult& it);
 

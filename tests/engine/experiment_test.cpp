@@ -40,6 +40,23 @@ TEST(Experiment, SameSeedSameNumbersForAnyThreadCount) {
   }
 }
 
+TEST(Experiment, ABatchOfConfigurationsGivesEachOneItsOwnNumbers) {
+  // The table command runs all rows' trials in one pool; each row must be what it is alone.
+  std::vector<ExperimentConfig> configs = {small_config("reps", 1), small_config("empowered", 1), small_config("more", 1)};
+  configs[1].trials = 3;
+  const std::vector<ExperimentResult> batch = run_experiments(configs, 2, {});
+  ASSERT_EQ(batch.size(), configs.size());
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    const ExperimentResult alone = run_experiment(configs[c], {});
+    ASSERT_EQ(batch[c].trials.size(), alone.trials.size());
+    for (std::size_t t = 0; t < alone.trials.size(); ++t) {
+      EXPECT_EQ(batch[c].trials[t].rewards, alone.trials[t].rewards) << c;
+      EXPECT_EQ(batch[c].trials[t].final_policy.cov(), alone.trials[t].final_policy.cov()) << c;
+    }
+    EXPECT_EQ(batch[c].policy_entropy.mean, alone.policy_entropy.mean);
+  }
+}
+
 TEST(Experiment, DifferentSeedsDiffer) {
   ExperimentConfig a = small_config("reps", 1), b = a;
   b.seed = 8;
@@ -58,6 +75,7 @@ TEST(Experiment, PresetsAreValidated) {
     }
   };
   rejects({{"epsilon", -1}}, "epsilon");
+  rejects({{"wml_regularization", "shrink"}}, "wml_regularization");
   rejects({{"beta", -5}}, "beta");
   rejects({{"samples", 0}}, "samples");
   rejects({{"sampels", 10}}, "sampels");

@@ -7,7 +7,7 @@
 // axis, the others are relative angles.
 //
 // Reward (eq. of Sec. III-A, exact form used here):
-//   R = -distance_cost * d^2 - action_cost * sum_{t=0}^{T-1} u_t^T u_t dt  -  obstacle_penalty * C
+//   R = reward_scale * (-distance_cost * d^2 - action_cost * sum_{t=0}^{T-1} u_t^T u_t dt  -  obstacle_penalty * C)
 //   d    = |end effector at the last step - target| [m]
 //   u_t  = the DMP's joint accelerations at step t [rad/s^2]; the sum times dt is the time
 //          integral of the squared accelerations, which puts converged rewards at the paper's
@@ -30,6 +30,9 @@ struct ReacherOptions {
   double distance_cost = 1e5;
   double action_cost = 0.7;
   double obstacle_penalty = 1e3;
+  // Multiplies the whole reward. REPS and MORE ignore it; Empowered Skills does not, since beta
+  // is in reward units (the Table I preset sets 1000, see README "beta's units").
+  double reward_scale = 1.0;
   std::vector<ReacherObstacle> obstacles;
   int outcome_joint = 3;  // the "middle joint": end of the third link
   // Domain boxes of the continuous outcome spaces (the bounded outcome space of Sec. III).
