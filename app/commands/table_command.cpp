@@ -114,11 +114,12 @@ void add_table_command(CLI::App& app) {
     }
     bar.finish();
 
-    // The area ratio is against the first REPS row, for the paper's "220 times" claim.
+    // The area ratio is against the first REPS row, for the paper's "220 times" claim; both are
+    // geometric means across trials (see ExperimentResult::outcome_area_geomean).
     double reps_area = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
       if (rows[i].config.algorithm == "reps") {
-        reps_area = results[i].outcome_area.mean;
+        reps_area = results[i].outcome_area_geomean;
         break;
       }
     }
@@ -146,9 +147,9 @@ void add_table_command(CLI::App& app) {
         const PaperCell c = paper_cell(rows[i].paper, k, rctx);
         return c.present ? fmt(c.mean, c.std, digits >= 0 ? digits : reward_digits(c.mean)) : std::string("–");
       };
-      const double ratio = reps_area > 0 ? r.outcome_area.mean / reps_area : std::nan("");
+      const double ratio = reps_area > 0 ? r.outcome_area_geomean / reps_area : std::nan("");
       char area[64], ratio_s[64];
-      std::snprintf(area, sizeof area, "%.3g", r.outcome_area.mean);
+      std::snprintf(area, sizeof area, "%.3g", r.outcome_area_geomean);
       std::snprintf(ratio_s, sizeof ratio_s, "%.3g", ratio);
       md << "| " << rows[i].label << " | " << fmt(r.policy_entropy.mean, r.policy_entropy.std, 2) << " | "
          << paper("policy_entropy", 2) << " | " << fmt(r.outcome_entropy.mean, r.outcome_entropy.std, 3) << " | "
@@ -163,7 +164,7 @@ void add_table_command(CLI::App& app) {
       tj["rows"].push_back(row);
     }
     md << "\n" << rows.front().config.trials << " trials × " << rows.front().config.iterations << " iterations × "
-       << rows.front().config.samples << " samples per row; mean ± std across trials of the last iteration; "
+       << rows.front().config.samples << " samples per row; mean ± std across trials of the last iteration (outcome area: geometric mean); "
        << "wall time " << static_cast<int>(wall + 0.5) << " s on " << pool_threads << " threads.\n";
     tj["wall_seconds"] = wall;
     std::filesystem::create_directories(*out);

@@ -135,6 +135,13 @@ ExperimentResult finish_run(PreparedRun& run, std::vector<std::string>* dump_lin
   result.outcome_entropy_knn = mean_std(ok);
   result.reward = mean_std(rw);
   result.outcome_area = mean_std(ar);
+  double log_sum = 0;
+  bool all_positive = true;
+  for (double a : ar) {
+    if (!(a > 0)) all_positive = false;
+    else log_sum += std::log(a);
+  }
+  result.outcome_area_geomean = all_positive && !ar.empty() ? std::exp(log_sum / static_cast<double>(ar.size())) : 0.0;
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
   return std::move(result);
 }
@@ -185,7 +192,8 @@ nlohmann::json summary_json(const ExperimentResult& r) {
             {"outcome_entropy", mean_std_json(r.outcome_entropy)},
             {"outcome_entropy_knn", mean_std_json(r.outcome_entropy_knn)},
             {"reward", mean_std_json(r.reward)},
-            {"outcome_area", mean_std_json(r.outcome_area)}}},
+            {"outcome_area", mean_std_json(r.outcome_area)},
+            {"outcome_area_geomean", r.outcome_area_geomean}}},
           {"warnings", warnings},
           {"wall_seconds", r.wall_seconds}};
 }

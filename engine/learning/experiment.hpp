@@ -40,6 +40,10 @@ struct ExperimentResult {
   std::vector<TrialResult> trials;
   double wall_seconds = 0;
   MeanStd policy_entropy, outcome_entropy, outcome_entropy_knn, reward, outcome_area;
+  // exp(mean log area) across trials: hull areas span orders of magnitude from trial to trial
+  // (REPS: 2e-8 to 7e-7 m^2 in one Table I row), and the arithmetic mean is the widest trial's.
+  // 0 if some trial's outcomes span no area.
+  double outcome_area_geomean = 0;
 };
 
 struct ExperimentHooks {

@@ -1,6 +1,7 @@
 // Whole runs: determinism across thread counts, seeded regression values, preset validation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -55,6 +56,21 @@ TEST(Experiment, ABatchOfConfigurationsGivesEachOneItsOwnNumbers) {
     }
     EXPECT_EQ(batch[c].policy_entropy.mean, alone.policy_entropy.mean);
   }
+}
+
+TEST(Experiment, OutcomeAreaGeometricMeanIsThatOfTheTrialsLastAreas) {
+  ExperimentConfig c = small_config("empowered", 2);
+  c.trials = 3;
+  const ExperimentResult r = run_experiment(c, {});
+  double log_sum = 0, sum = 0;
+  for (const auto& t : r.trials) {
+    ASSERT_GT(t.curve.back().outcome_area, 0.0);
+    log_sum += std::log(t.curve.back().outcome_area);
+    sum += t.curve.back().outcome_area;
+  }
+  EXPECT_NEAR(r.outcome_area_geomean, std::exp(log_sum / 3), 1e-12 * r.outcome_area_geomean);
+  EXPECT_NEAR(r.outcome_area.mean, sum / 3, 1e-12 * sum);
+  EXPECT_LE(r.outcome_area_geomean, r.outcome_area.mean * (1 + 1e-12));  // AM-GM
 }
 
 TEST(Experiment, DifferentSeedsDiffer) {
