@@ -5,6 +5,17 @@
 #include <stdexcept>
 
 namespace es {
+namespace {
+
+// The estimate's covariance in the frame whitened by the old policy, L^-1 Sigma L^-T with
+// Sigma_old = L L^T: the identity means "unchanged", eigenvalues below 1 contraction.
+Mat whitened_covariance(const Gaussian& estimate, const Gaussian& old) {
+  const auto L = old.chol().triangularView<Eigen::Lower>();
+  const Mat half = L.solve(estimate.cov());
+  return symmetrized(L.solve(half.transpose()));
+}
+
+}  // namespace
 
 KlProjection project_onto_kl_bound(const Gaussian& estimate, const Gaussian& old, double epsilon) {
   if (!(epsilon > 0) || !std::isfinite(epsilon)) throw std::invalid_argument("KL projection: epsilon must be positive");
@@ -16,11 +27,8 @@ KlProjection project_onto_kl_bound(const Gaussian& estimate, const Gaussian& old
   // delta = L^-1 (mu_wml - mu_q). Then along the line
   //   KL(lambda) = 1/2 [ sum_j (s_j - 1 - log s_j) + lambda^2 |delta|^2 ],  s_j = 1 - lambda + lambda a_j,
   // a scalar function that bisection evaluates in O(D) after one eigendecomposition.
-  const auto L = old.chol().triangularView<Eigen::Lower>();
-  const Mat half = L.solve(estimate.cov());
-  const Mat A = symmetrized(L.solve(half.transpose()));
-  const Vec a = Eigen::SelfAdjointEigenSolver<Mat>(A, Eigen::EigenvaluesOnly).eigenvalues();
-  const double delta2 = L.solve(estimate.mean() - old.mean()).squaredNorm();
+  const Vec a = Eigen::SelfAdjointEigenSolver<Mat>(whitened_covariance(estimate, old), Eigen::EigenvaluesOnly).eigenvalues();
+  const double delta2 = old.chol().triangularView<Eigen::Lower>().solve(estimate.mean() - old.mean()).squaredNorm();
   auto kl_at = [&](double lambda) {
     double sum = lambda * lambda * delta2;
     for (Eigen::Index j = 0; j < a.size(); ++j) {
@@ -61,10 +69,7 @@ double even_contraction_for_kl(double epsilon, Eigen::Index D) {
 KlProjection bound_contraction(const Gaussian& estimate, const Gaussian& old, double epsilon) {
   if (estimate.dim() != old.dim()) throw std::invalid_argument("contraction bound: dimensions differ");
   const double r = even_contraction_for_kl(epsilon, old.dim());
-  const auto L = old.chol().triangularView<Eigen::Lower>();
-  const Mat half = L.solve(estimate.cov());
-  const Mat A = symmetrized(L.solve(half.transpose()));
-  Eigen::SelfAdjointEigenSolver<Mat> eig(A);
+  Eigen::SelfAdjointEigenSolver<Mat> eig(whitened_covariance(estimate, old));
   if (eig.info() != Eigen::Success) throw std::invalid_argument("contraction bound: eigendecomposition failed");
   const Vec a = eig.eigenvalues();
   const Vec lifted = a.cwiseMax(r);
