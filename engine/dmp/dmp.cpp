@@ -49,97 +49,71 @@ JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) c
     throw std::invalid_argument("Dmp::rollout: parameter sizes do not match the configuration");
   }
   const Vec gdot = p.goal_velocity.size() == J ? p.goal_velocity : Vec(Vec::Zero(J));
-  const double tau = config_.tau, T = config_.duration;
-  const double h = config_.dt / config_.substeps;
-  const double az = alpha_z(), bz = beta_z(), ax = alpha_x();
   const Vec scale = config_.scale == ForcingScale::kAmplitude ? Vec(p.goal - y0) : Vec(Vec::Ones(J));
+  const int points = steps * config_.substeps + 1;
+
+  // The forcing term f at every integration point, then one integrator for both cases.
+  RowMat F(points, J);
+  if (table_.rows() == points) {
+    // f is linear in the weights: one product with the tabulated activations,
+    // F = table (points x B) * (W^T diag(s)) (B x J), replaces the per-point sums.
+    F.noalias() = table_ * (p.weights.transpose() * scale.asDiagonal());
+  } else {
+    // The phase x follows the same Euler recurrence as the transformation system.
+    const int B = config_.basis;
+    const double h = config_.dt / config_.substeps;
+    double x = 1.0;
+    Vec psi(B);
+    for (int point = 0; point < points; ++point) {
+      double sum = 0.0;
+      for (int b = 0; b < B; ++b) {
+        psi[b] = std::exp(-widths_[b] * (x - centers_[b]) * (x - centers_[b]));
+        sum += psi[b];
+      }
+      const double norm = sum > 1e-300 ? x / sum : 0.0;
+      for (int j = 0; j < J; ++j) {
+        double acc = 0.0;
+        for (int b = 0; b < B; ++b) acc += p.weights(j, b) * psi[b];
+        F(point, j) = acc * norm * scale[j];
+      }
+      x += h * (-alpha_x() * x / config_.tau);
+    }
+  }
 
   JointTrajectory out;
   out.dt = config_.dt;
   out.position.resize(steps + 1, J);
   out.velocity.resize(steps + 1, J);
   out.acceleration.resize(steps + 1, J);
-
-  // Allocation-free inner loop: this runs for every rollout of every iteration.
-  const int B = config_.basis;
-  Vec y = y0, z = Vec::Zero(J), f(J), zd(J), psi(B);
-  double x = 1.0, t = 0.0;
-  const bool tabulated = table_.rows() == static_cast<Eigen::Index>(steps) * config_.substeps + 1;
-  if (tabulated) {
-    // The forcing term at every integration point is linear in the weights: one product with
-    // the tabulated activations, F = table (points x B) * (W^T diag(s)) (B x J), replaces the
-    // per-point sums.
-    RowMat F = table_ * (p.weights.transpose() * scale.asDiagonal());
-    integrate_tabulated(F, p.goal, gdot, y0, steps, out);
-    return out;
-  }
-  auto forcing = [&](double xx) {
-    double sum = 0.0;
-    for (int b = 0; b < B; ++b) {
-      psi[b] = std::exp(-widths_[b] * (xx - centers_[b]) * (xx - centers_[b]));
-      sum += psi[b];
-    }
-    const double norm = sum > 1e-300 ? xx / sum : 0.0;
-    for (int j = 0; j < J; ++j) {
-      double acc = 0.0;
-      for (int b = 0; b < B; ++b) acc += p.weights(j, b) * psi[b];
-      f[j] = acc * norm * scale[j];
-    }
-  };
-  auto zdot = [&](double tt, double xx) {
-    forcing(xx);
-    for (int j = 0; j < J; ++j) {
-      const double gm = p.goal[j] - gdot[j] * (T - tt);
-      zd[j] = (az * (bz * (gm - y[j]) + tau * gdot[j] - z[j]) + f[j]) / tau;
-    }
-  };
-  for (int k = 0; k <= steps; ++k) {
-    zdot(t, x);
-    for (int j = 0; j < J; ++j) {
-      out.position(k, j) = y[j];
-      out.velocity(k, j) = z[j] / tau;
-      out.acceleration(k, j) = zd[j] / tau;
-    }
-    if (k == steps) break;
-    for (int s = 0; s < config_.substeps; ++s) {
-      if (s > 0) zdot(t, x);
-      // Semi-implicit Euler: velocity first, then position with the new velocity.
-      for (int j = 0; j < J; ++j) {
-        z[j] += h * zd[j];
-        y[j] += h * z[j] / tau;
-      }
-      x += h * (-ax * x / tau);
-      t += h;
-    }
-  }
+  integrate(F, p.goal, gdot, y0, steps, out);
   return out;
 }
 
-void Dmp::integrate_tabulated(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
-                              JointTrajectory& out) const {
+void Dmp::integrate(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
+                    JointTrajectory& out) const {
   const int J = config_.joints, S = config_.substeps;
   const double tau = config_.tau, T = config_.duration;
   const double h = config_.dt / S;
   const double az = alpha_z(), bz = beta_z();
-  const double inv_tau = 1.0 / tau;
-  // The same semi-implicit Euler recurrence as the general path, joint-vectorised.
+  // Semi-implicit Euler (velocity first, then position with the new velocity), all joints at
+  // once; out samples every S-th integration point.
   Eigen::ArrayXd y = y0.array(), z = Eigen::ArrayXd::Zero(J), zd(J);
   const Eigen::ArrayXd g = goal.array(), gd = gdot.array();
   double t = 0.0;
   int point = 0;
   auto zdot = [&](double tt) {
-    zd = (az * (bz * (g - gd * (T - tt) - y) + tau * gd - z) + F.row(point).transpose().array()) * inv_tau;
+    zd = (az * (bz * (g - gd * (T - tt) - y) + tau * gd - z) + F.row(point).transpose().array()) / tau;
   };
   for (int k = 0; k <= steps; ++k) {
     zdot(t);
     out.position.row(k) = y.matrix().transpose();
-    out.velocity.row(k) = (z * inv_tau).matrix().transpose();
-    out.acceleration.row(k) = (zd * inv_tau).matrix().transpose();
+    out.velocity.row(k) = (z / tau).matrix().transpose();
+    out.acceleration.row(k) = (zd / tau).matrix().transpose();
     if (k == steps) break;
     for (int s = 0; s < S; ++s) {
       if (s > 0) zdot(t);
       z += h * zd;
-      y += h * z * inv_tau;
+      y += h * z / tau;
       t += h;
       ++point;
     }

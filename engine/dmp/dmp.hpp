@@ -69,9 +69,10 @@ class Dmp {
 
  private:
   using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // The tabulated path: F holds the forcing term (already scaled) at every integration point.
-  void integrate_tabulated(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
-                           JointTrajectory& out) const;
+  // Integrates the transformation system given the forcing term (already scaled) at every
+  // integration point, F: (steps * substeps + 1) x joints.
+  void integrate(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
+                 JointTrajectory& out) const;
 
   DmpConfig config_;
   Vec centers_;  // in phase x
