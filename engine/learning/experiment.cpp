@@ -79,13 +79,11 @@ struct PreparedRun {
   std::shared_ptr<const Task> task;
   ExperimentResult result;
   std::vector<std::vector<std::string>> dumps;
-  std::chrono::steady_clock::time_point start;
 };
 
 PreparedRun prepare_run(const ExperimentConfig& config) {
   config.validate();
   PreparedRun run;
-  run.start = std::chrono::steady_clock::now();
   run.task = make_task(config.task, config.task_options);
   run.result.config = config;
   run.result.outcome = config.outcome.empty() ? find_task(config.task).default_outcome : config.outcome;
@@ -116,7 +114,9 @@ void run_trial(PreparedRun& run, std::size_t t, ThreadPool* rollout_pool, const 
   tr.final_policy = learner.policy();
 }
 
-ExperimentResult finish_run(PreparedRun& run, std::vector<std::string>* dump_lines) {
+// `start`: when the run (or the batch it shares a pool with) began, for wall_seconds.
+ExperimentResult finish_run(PreparedRun& run, std::chrono::steady_clock::time_point start,
+                            std::vector<std::string>* dump_lines) {
   if (dump_lines) {
     for (auto& d : run.dumps) dump_lines->insert(dump_lines->end(), d.begin(), d.end());
   }
@@ -142,7 +142,7 @@ ExperimentResult finish_run(PreparedRun& run, std::vector<std::string>* dump_lin
     else log_sum += std::log(a);
   }
   result.outcome_area_geomean = all_positive && !ar.empty() ? std::exp(log_sum / static_cast<double>(ar.size())) : 0.0;
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - run.start).count();
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return std::move(result);
 }
 
@@ -150,6 +150,7 @@ ExperimentResult finish_run(PreparedRun& run, std::vector<std::string>* dump_lin
 
 ExperimentResult run_experiment(const ExperimentConfig& config, const ExperimentHooks& hooks,
                                 std::vector<std::string>* dump_lines) {
+  const auto start = std::chrono::steady_clock::now();
   PreparedRun run = prepare_run(config);
   const bool keep_dump = dump_lines && hooks.dump;
   ThreadPool pool(static_cast<std::size_t>(config.threads));
@@ -158,11 +159,12 @@ ExperimentResult run_experiment(const ExperimentConfig& config, const Experiment
   } else {
     for (std::size_t t = 0; t < run.result.trials.size(); ++t) run_trial(run, t, &pool, hooks, keep_dump);
   }
-  return finish_run(run, dump_lines);
+  return finish_run(run, start, dump_lines);
 }
 
 std::vector<ExperimentResult> run_experiments(const std::vector<ExperimentConfig>& configs, int threads,
                                               const ExperimentHooks& hooks) {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<PreparedRun> runs;
   runs.reserve(configs.size());
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (configuration, trial)
@@ -170,14 +172,10 @@ std::vector<ExperimentResult> run_experiments(const std::vector<ExperimentConfig
     runs.push_back(prepare_run(configs[c]));
     for (int t = 0; t < configs[c].trials; ++t) jobs.emplace_back(c, static_cast<std::size_t>(t));
   }
-  const auto start = std::chrono::steady_clock::now();
   ThreadPool pool(static_cast<std::size_t>(std::max(threads, 1)));
   pool.parallel_for(jobs.size(), [&](std::size_t j) { run_trial(runs[jobs[j].first], jobs[j].second, nullptr, hooks, false); });
   std::vector<ExperimentResult> results;
-  for (auto& run : runs) {
-    run.start = start;  // the rows share the batch's wall time
-    results.push_back(finish_run(run, nullptr));
-  }
+  for (auto& run : runs) results.push_back(finish_run(run, start, nullptr));  // the batch's wall time
   return results;
 }
 
