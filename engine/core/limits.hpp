@@ -67,4 +67,14 @@ inline constexpr int kMaxFeedbackLattice = 16;  // lattice^2 RBFs in 2-D (the ap
 inline constexpr int kMaxFeedbackEvents = 1000;
 inline constexpr int kMaxRankedSamples = 10;  // outcomes shown in one ranking event (the app: 5..10)
 
+// Skill libraries (engine/library): 100 iterations of the largest sample count; a library of that
+// size is a few hundred MiB of JSON, read within kMaxRunFileBytes.
+inline constexpr int kMaxLibrarySkills = 100 * kMaxSamples;
+// `select`: rollouts of the refining search per target, and targets of one batch.
+inline constexpr int kMaxRefineRollouts = 100000;
+inline constexpr int kMaxSelectTargets = 100000;
+// `rally`: rallies of one match, and the opponent's memory.
+inline constexpr int kMaxRallies = 1000000;
+inline constexpr int kMaxOpponentMemory = 10000;
+
 }  // namespace es::limits

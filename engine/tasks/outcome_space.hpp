@@ -15,7 +15,10 @@ struct OutcomeSpace {
   std::string unit;         // of each coordinate, e.g. "m"
   int dim = 2;              // coordinates of a continuous outcome; 1 for finite spaces
   bool finite = false;
-  Vec lo, hi;                       // domain box of a continuous space
+  Vec lo, hi;  // domain box of a continuous space
+  // The task's region of interest inside the domain: where a user would ask a skill library for
+  // an outcome (`empowered select --targets region`). Empty: the whole domain box.
+  Vec region_lo, region_hi;
   std::vector<std::string> labels;  // classes of a finite space
 
   int classes() const { return static_cast<int>(labels.size()); }

@@ -270,8 +270,8 @@ RunData load_run(const fs::path& dir) {
                          std::to_string(config.iterations - 1) + " (the last)");
       }
       read_sample_set(t, tw, ts, space, N, D, d);
-      if (t.contains("policy_mean")) finite_vector(t["policy_mean"], tw + ".policy_mean", D);
-      if (t.contains("policy_cov")) finite_matrix(t["policy_cov"], tw + ".policy_cov", D, D);
+      if (t.contains("policy_mean")) ts.policy_mean = finite_vector(t["policy_mean"], tw + ".policy_mean", D);
+      if (t.contains("policy_cov")) ts.policy_cov = finite_matrix(t["policy_cov"], tw + ".policy_cov", D, D);
       // The samples are those of curves.csv's last row of this trial.
       const double curves_reward = curves_reward_mean(i, config.iterations - 1);
       if (!close(ts.reward.mean(), curves_reward)) {

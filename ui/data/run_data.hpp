@@ -27,6 +27,9 @@ struct TrialSamples {
   Mat theta, outcome;  // N x D, N x d
   Vec reward;
   std::optional<LastUpdate> update;  // absent in run directories from before it was written
+  // The final search distribution (the last iteration's set only; empty otherwise).
+  Vec policy_mean;
+  Mat policy_cov;
 };
 
 struct RunData {

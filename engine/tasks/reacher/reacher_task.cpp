@@ -174,6 +174,16 @@ ReacherTask::ReacherTask(ReacherOptions options)
   ee.description = "position of the end effector at the last step";
   ee.lo = options_.end_effector_lo;
   ee.hi = options_.end_effector_hi;
+  // Regions of interest (skill selection's "region" targets): a 1 m square around the target for
+  // the end effector, and for the middle joint the same square around the point where the middle
+  // joint sits when the stretched arm points at the target (outcome_joint / links of the way).
+  const Eigen::Vector2d half(0.5, 0.5);
+  const Eigen::Vector2d middle_at_target =
+      options_.target * (static_cast<double>(options_.outcome_joint) / static_cast<double>(options_.links));
+  mj.region_lo = (middle_at_target - half).cwiseMax(mj.lo);
+  mj.region_hi = (middle_at_target + half).cwiseMin(mj.hi);
+  ee.region_lo = (options_.target - half).cwiseMax(ee.lo);
+  ee.region_hi = (options_.target + half).cwiseMin(ee.hi);
   OutcomeSpace zone;
   zone.name = "middle-joint-zone";
   zone.description = "cell of a " + std::to_string(options_.zone_cells) + "x" + std::to_string(options_.zone_cells) +

@@ -23,6 +23,7 @@ void LandingTracker::observe(double t, const BallState& ball, const BallContacts
     if (has_previous_ && previous_.position.z() > plane_z_ && ball.position.z() <= plane_z_) {
       const double a = (previous_.position.z() - plane_z_) / (previous_.position.z() - ball.position.z());
       info_.landed = true;
+      info_.landing_time = previous_time_ + a * (t - previous_time_);
       info_.landing_point = previous_.position + a * (ball.position - previous_.position);
       info_.landing_velocity = previous_.velocity + a * (ball.velocity - previous_.velocity);
       done_ = true;
@@ -30,6 +31,7 @@ void LandingTracker::observe(double t, const BallState& ball, const BallContacts
   }
   if (contacts.floor) done_ = true;
   previous_ = ball;
+  previous_time_ = t;
   has_previous_ = true;
 }
 

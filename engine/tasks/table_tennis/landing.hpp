@@ -34,7 +34,8 @@ struct LandingInfo {
   bool hit = false;
   double hit_time = 0.0;
   Eigen::Vector3d hit_point = Eigen::Vector3d::Zero();
-  bool landed = false;  // entered the table plane after the hit
+  bool landed = false;        // entered the table plane after the hit
+  double landing_time = 0.0;  // since the serve [s], interpolated like the point
   Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();
   Eigen::Vector3d landing_velocity = Eigen::Vector3d::Zero();
   bool net = false;  // touched the net after the hit
@@ -55,6 +56,7 @@ class LandingTracker {
   double plane_z_;
   LandingInfo info_;
   BallState previous_;
+  double previous_time_ = 0.0;
   bool has_previous_ = false, done_ = false;
 };
 

@@ -71,6 +71,7 @@ StrokeResult simulate_stroke(const TableTennisOptions& o, const RobotArm& arm, c
     trace->hit_time = info.hit_time;
     trace->hit_point = info.hit_point;
     trace->landed = info.landed;
+    trace->landing_time = info.landing_time;
     trace->net = info.net;
     trace->landing_point = info.landing_point;
     trace->landing_speed = info.landing_velocity.norm();

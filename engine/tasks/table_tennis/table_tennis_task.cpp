@@ -62,6 +62,9 @@ TableTennisTask::TableTennisTask(TableTennisOptions options)
   position.dim = 2;
   position.lo = Eigen::Vector2d(-options_.half_length() - m, -options_.half_width() - m);
   position.hi = Eigen::Vector2d(m, options_.half_width() + m);
+  // The opponent's half of the table: where a return should land.
+  position.region_lo = Eigen::Vector2d(-options_.half_length(), -options_.half_width());
+  position.region_hi = Eigen::Vector2d(0.0, options_.half_width());
   OutcomeSpace speed;
   speed.name = "landing-speed";
   speed.description = "speed of the returned ball where it enters the table plane (Fig. 8)";

@@ -26,6 +26,7 @@ struct TableTennisTrace {
   double hit_time = 0.0;  // since the serve [s]
   Eigen::Vector3d hit_point = Eigen::Vector3d::Zero();
   bool landed = false;                                      // the returned ball entered the table plane
+  double landing_time = 0.0;                                // since the serve [s]
   bool net = false;                                         // the returned ball touched the net
   Eigen::Vector3d landing_point = Eigen::Vector3d::Zero();  // z = table_height + ball_radius
   double landing_speed = 0.0;
