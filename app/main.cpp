@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   es::app::add_gui_command(app);
   es::app::add_compare_command(app);
   es::app::add_sweep_command(app);
+  es::app::add_library_command(app);
+  es::app::add_select_command(app);
+  es::app::add_rally_command(app);
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) return es::app::run_default_gui();

@@ -13,3 +13,10 @@ set_tests_properties(cli_atomic_writes PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare.sh $<TARGET_FILE:empowered>
                                   ${CMAKE_CURRENT_BINARY_DIR}/compare)
 set_tests_properties(cli_compare PROPERTIES LABELS cli TIMEOUT 300)
+add_test(NAME cli_library COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/library.sh $<TARGET_FILE:empowered>
+                                  ${CMAKE_CURRENT_BINARY_DIR}/library)
+set_tests_properties(cli_library PROPERTIES LABELS cli TIMEOUT 600)
+# The README's skill-library tables (issue 14): minutes of runs, label bench.
+add_test(NAME library_tables COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/library_tables.sh $<TARGET_FILE:empowered>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/library_tables)
+set_tests_properties(library_tables PROPERTIES LABELS bench TIMEOUT 3600)
