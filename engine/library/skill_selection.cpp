@@ -95,12 +95,15 @@ SelectionResult select_skill(const std::shared_ptr<const Task>& task, const Skil
   }
   const LocalEstimate est = estimate_parameters(library, res.target, s.neighbours);
 
-  // R_sel's reward normalisation, from the library's rewards.
+  // R_sel's reward term: a penalty for rewards below the library's median, relative to the
+  // median's magnitude and in units of the outcome domain's diagonal, so that it decides between
+  // rollouts that reach the target about equally well but never buys distance with reward.
   std::vector<double> rewards(library.reward.data(), library.reward.data() + library.reward.size());
   const double median = quantile(rewards, 0.5);
-  const double spread = std::max(quantile(rewards, 0.75) - quantile(rewards, 0.25), 1e-12 * std::abs(median) + 1e-300);
+  const double scale = std::max(std::abs(median), 1e-12);
+  const double diagonal = (space.hi - space.lo).norm();
   auto objective = [&](const Vec& o, double reward) {
-    return -(o - res.target).norm() + s.reward_weight * (reward - median) / spread;
+    return -(o - res.target).norm() - s.reward_weight * diagonal * std::max(0.0, (median - reward) / scale);
   };
 
   const Rollout first = task->rollout(est.theta, mix_seed(s.seed, 0), false);

@@ -14,12 +14,14 @@
 // replaced by the nearest point of the hull, and the result says so.
 //
 // Refinement (--refine N): N more rollouts of episodic REPS on the objective
-//     R_sel(theta) = -|o(theta) - o*| + reward_weight * (R(theta) - median R_lib) / spread R_lib,
-// the distance to the target in the outcome's units plus the task reward normalised by the
-// library's (spread: the interquartile range of its rewards), started from N(theta*, Sigma_loc)
-// where Sigma_loc is the weighted covariance of the regression's residuals (the library's local
-// spread around theta*), with the KL bound epsilon keeping each step near the last. The answer is
-// the best rollout seen, the estimate's own included, by R_sel.
+//     R_sel(theta) = -|o(theta) - o*| - reward_weight * diag(O) * max(0, (med R_lib - R(theta)) / |med R_lib|),
+// the distance to the target in the outcome's units, less a penalty for task rewards below the
+// library's median (relative to it, in units of the outcome domain's diagonal diag(O)): a skill
+// that reaches the target by being bad at the task loses to one nearly as close that is not, and
+// no reward above the median buys distance. The search starts from N(theta*, Sigma_loc), Sigma_loc
+// the weighted covariance of the regression's residuals (the library's local spread around
+// theta*), with the KL bound epsilon keeping each step near the last. The answer is the best
+// rollout seen, the estimate's own included, by R_sel.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -38,7 +40,7 @@ struct SelectionSettings {
   int refine = 0;              // rollouts of the local search (0: the estimate only)
   int refine_batch = 10;       // samples per REPS iteration of the local search
   double epsilon = 0.5;        // its KL bound
-  double reward_weight = 0.1;  // of the normalised task reward in R_sel
+  double reward_weight = 0.1;  // of the relative reward penalty in R_sel
   std::uint64_t seed = 1;
 };
 

@@ -64,7 +64,6 @@ import json
 s = json.load(open("batch.json"))
 assert s["count"] == 4 and len(s["results"]) == 4 and s["refine"] == 8, s.keys()
 assert all(r["rollouts"] == 9 for r in s["results"])
-assert all(r["distance"] <= r["estimate_distance"] + 1e-12 for r in s["results"])
 assert s["distance"]["median"] <= s["distance"]["p90"]
 PY
 # The same seed gives the same batch, whatever the thread count.

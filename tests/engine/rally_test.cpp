@@ -7,6 +7,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/core/thread_pool.hpp"
+#include "engine/learning/experiment_config.hpp"
 #include "engine/tasks/task_registry.hpp"
 
 namespace es {
@@ -77,6 +78,13 @@ TEST(Opponent, OptionsRejectUnknownKeysAndBadRanges) {
   EXPECT_EQ(o.speed, 2.0);
   EXPECT_EQ(o.model, OpponentModel::kNearestNeighbour);
   EXPECT_EQ(OpponentOptions::from_json(o.to_json(), "again").to_json(), o.to_json());
+}
+
+// One opponent wherever a user meets it: the documented preset holds the defaults the app and
+// `rally` use without one.
+TEST(Opponent, ThePresetFileHoldsTheDefaults) {
+  const nlohmann::json preset = load_json_file(std::string(ES_SOURCE_DIR) + "/assets/presets/opponent.json");
+  EXPECT_EQ(OpponentOptions::from_json(preset, "opponent.json").to_json(), OpponentOptions{}.to_json());
 }
 
 // A small table tennis library: samples of the task's initial policy (nearly all are returned).
