@@ -9,6 +9,7 @@
 #include "ui/app/plots_panel.hpp"
 #include "ui/app/samples_panel.hpp"
 #include "ui/app/scene_panel.hpp"
+#include "ui/app/skills_panel.hpp"
 #include "ui/draw/font_data.hpp"
 
 namespace es::app {
@@ -83,6 +84,7 @@ void App::frame() {
       st.warning((st.learners.size() > 1 ? "learner " + std::to_string(k + 1) + ": " : "") + m);
   }
   poll_saves(st);
+  update_skills(st, *st.frame_snapshot);
   const ImGuiIO& io = ImGui::GetIO();
   st.time += io.DeltaTime;
   st.data_redraw_done = false;

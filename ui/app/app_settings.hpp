@@ -8,7 +8,7 @@ namespace es::app {
 
 enum class SceneTool { kSelect, kAddCircle, kAddBox, kMoveTarget };
 enum class HeatmapMode { kDensity, kUtility, kNone };
-enum class TableTennisCamera { kOrbit, kTop };
+enum class TableTennisCamera { kOrbit, kTop, kRally };  // kRally: the top view with the match
 
 struct AppSettings {
   // Scene

@@ -17,6 +17,7 @@
 #include "ui/app/learner_set.hpp"
 #include "ui/app/rank_state.hpp"
 #include "ui/app/reacher_editor.hpp"
+#include "ui/app/skills_state.hpp"
 #include "ui/app/view_canvas.hpp"
 #include "ui/draw/camera.hpp"
 #include "ui/draw/debug_draw.hpp"
@@ -71,6 +72,12 @@ struct AppState {
   bool orbit_initialised = false;
   int selected_sample = 0;
   double replay_time = 0.0;  // seconds into the selected rollout
+
+  // Skill library, picking by outcome, rallies (skills_panel.hpp)
+  SkillsState skills;
+  bool show_skills_tab = false;  // bring the Samples panel's Skills tab forward next frame
+  int pick_refine = 0;  // rollouts of the refining search (0: the estimate only)
+  int rally_chooser = 2, rally_opponent = 0, rally_count = 200;
 
   // Feedback
   RankState rank;

@@ -54,6 +54,22 @@ void draw_others(ui::DrawList& dl, const std::vector<Others>& others, const ui::
   }
 }
 
+// The picked skill (skills_panel.hpp): the requested outcome as a ring, the achieved one as a
+// dot, joined.
+struct PickMarks {
+  bool shown = false;
+  Eigen::Vector2f requested = Eigen::Vector2f::Zero(), achieved = Eigen::Vector2f::Zero();
+};
+
+void draw_pick(ui::DrawList& dl, const PickMarks& m, const ui::Camera2D& cam) {
+  if (!m.shown) return;
+  dl.begin_layer(cam.transform(), cam.viewport);
+  const float px = static_cast<float>(1.0 / cam.pixels_per_unit.x());
+  dl.line(m.requested, m.achieved, ui::colors::kBlack, 1.5f);
+  dl.circle_outline(m.requested, 7 * px, ui::colors::kBlack, 2.0f);
+  dl.point(m.achieved, ui::Color::rgb(0xff7f0e), 9.0f, ui::colors::kBlack);
+}
+
 }  // namespace
 
 void draw_outcome_panel(AppState& st) {
@@ -83,7 +99,24 @@ void draw_outcome_panel(AppState& st) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
   const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
-  const std::uint64_t view = Key().add(mode).add(st.settings.show_compare_outcomes).add(st.learners.size()).value();
+  PickMarks pick;
+  if (const auto& p = st.skills.picked(); p && two_d && p->result.requested.size() == 2) {
+    const Vec& a = p->result.requested;
+    const Vec& b = p->result.achieved;
+    pick = {true, Eigen::Vector2f(static_cast<float>(a[0]), static_cast<float>(a[1])),
+            Eigen::Vector2f(static_cast<float>(b[0]), static_cast<float>(b[1]))};
+  }
+  const std::uint64_t view = Key()
+                                 .add(mode)
+                                 .add(st.settings.show_compare_outcomes)
+                                 .add(st.learners.size())
+                                 .add(pick.shown)
+                                 .add(pick.requested)
+                                 .add(pick.achieved)
+                                 .value();
+  // A click picks the skill of the collected library expected to land there (outcomes as the
+  // view shows them: its camera maps pixels back to outcome coordinates).
+  const ui::Camera2D click_camera = ui::OutcomeView::default_camera(d, panel);
   Key data;
   data.add(&s).add(fb.get());
   for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
@@ -99,18 +132,31 @@ void draw_outcome_panel(AppState& st) {
       }
     }
     st.outcomes_job.start(
-        [d = std::move(d), fb, utility, others = std::move(others), panel] {
+        [d = std::move(d), fb, utility, others = std::move(others), panel, pick] {
           const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
           ui::DrawList dl;
           if (utility) draw_utility(dl, *fb, cam);
           ui::OutcomeView::draw(dl, d, cam, panel);
           draw_others(dl, others, cam);
+          draw_pick(dl, pick, cam);
           return dl;
         },
         view, data.value(), w, h);
   }
   st.outcomes.image();
   st.remember("outcomes");
+  if (two_d && st.outcomes.ready() && ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+    const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
+    const Vec target = click_camera.to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
+    const int refine = st.pick_refine > 0 ? std::max(kMinSamplesForRefine, st.pick_refine) : 0;
+    if (st.skills.skills() == 0) {
+      st.message("no skills collected yet: run an iteration first", true);
+    } else if (st.skills.pick(s, target, refine)) {
+      st.show_skills_tab = true;
+      st.message("picking the skill for outcome (" + std::to_string(target[0]) + ", " + std::to_string(target[1]) +
+                 ") from " + std::to_string(st.skills.skills()) + " skills");
+    }
+  }
   ImGui::End();
 }
 

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "ui/app/skills_panel.hpp"
+
 namespace es::app {
 
 namespace {
@@ -156,6 +158,16 @@ void draw_samples_panel(AppState& st) {
     st.remember("rank_tab");
     if (rank_open) {
       rank_tab(st, s);
+      ImGui::EndTabItem();
+    }
+    const bool skills_open =
+        ImGui::BeginTabItem("Skills", nullptr, st.show_skills_tab ? ImGuiTabItemFlags_SetSelected : 0);
+    st.show_skills_tab = false;
+    st.remember("skills_tab");
+    if (skills_open) {
+      ImGui::PushItemWidth(110);
+      draw_skills_section(st, s);
+      ImGui::PopItemWidth();
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();
