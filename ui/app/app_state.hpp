@@ -76,7 +76,7 @@ struct AppState {
   // Skill library, picking by outcome, rallies (skills_panel.hpp)
   SkillsState skills;
   bool show_skills_tab = false;  // bring the Samples panel's Skills tab forward next frame
-  int pick_refine = 0;  // rollouts of the refining search (0: the estimate only)
+  int pick_refine = 0;           // rollouts of the refining search (0: the estimate only)
   int rally_chooser = 2, rally_opponent = 0, rally_count = 200;
 
   // Feedback
