@@ -32,7 +32,8 @@ void add_rally_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed of the rallies")->capture_default_str();
   cmd->add_option("--threads", o->threads, "threads for screening the library (0: all cores)")->capture_default_str();
   cmd->add_option("--opponent-preset", o->preset,
-                  "JSON object of opponent parameters (assets/presets/opponent.json); --opponent sets its model");
+                  "rally preset: the opponent's and the adaptive chooser's parameters (assets/presets/opponent.json); "
+                  "--opponent sets the model");
   cmd->add_option("--out", o->out, "rally directory to write (rallies.csv, summary.json)")->required();
   cmd->callback([o] {
     RallySettings s;
@@ -41,7 +42,7 @@ void add_rally_command(CLI::App& app) {
     s.chooser = chooser_from_name(o->chooser);
     const int threads = static_cast<int>(integer_flag("--threads", o->threads, 0, limits::kMaxThreads));
     if (!o->preset.empty()) {
-      s.opponent = OpponentOptions::from_json(load_json_file(o->preset), "--opponent-preset " + o->preset);
+      s = rally_preset_from_json(load_json_file(o->preset), "--opponent-preset " + o->preset, s);
     }
     s.opponent.model = opponent_model_from_name(o->opponent);
     const std::set<std::string> ours = {"rallies.csv", "summary.json"};

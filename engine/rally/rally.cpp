@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "engine/core/error.hpp"
+#include "engine/core/json_options.hpp"
 #include "engine/core/limits.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/tasks/table_tennis/table_tennis_task.hpp"
@@ -28,6 +29,29 @@ ReturnResult simulate_return(const TableTennisTask& task, const Vec& theta, std:
 }
 
 }  // namespace
+
+RallySettings rally_preset_from_json(const nlohmann::json& j, const std::string& context, RallySettings s) {
+  OptionReader r(j, context);
+  if (const nlohmann::json* o = r.raw("opponent")) s.opponent = OpponentOptions::from_json(*o, context + ": opponent");
+  if (const nlohmann::json* a = r.raw("adaptive")) {
+    OptionReader ar(*a, context + ": adaptive");
+    s.adaptive.gamma = ar.in_range("gamma", s.adaptive.gamma, 1e-6, 1.0);
+    s.adaptive.max_miss_rate = ar.in_range("max_miss_rate", s.adaptive.max_miss_rate, 0.0, 1.0);
+    s.adaptive.min_uses_for_miss_rate =
+        ar.integer("min_uses_for_miss_rate", s.adaptive.min_uses_for_miss_rate, 1, limits::kMaxRallies);
+    ar.finish();
+  }
+  r.finish();
+  return s;
+}
+
+nlohmann::json rally_preset_to_json(const RallySettings& s) {
+  return {{"opponent", s.opponent.to_json()},
+          {"adaptive",
+           {{"gamma", s.adaptive.gamma},
+            {"max_miss_rate", s.adaptive.max_miss_rate},
+            {"min_uses_for_miss_rate", s.adaptive.min_uses_for_miss_rate}}}};
+}
 
 RallyResult run_rallies(const SkillLibrary& library, const RallySettings& s, ThreadPool* pool) {
   if (s.rallies < 1 || s.rallies > limits::kMaxRallies) {

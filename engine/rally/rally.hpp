@@ -66,6 +66,11 @@ struct RallyResult {
   std::vector<ReturnResult> screening;  // per skill, then the mean
 };
 
+// A rally preset (assets/presets/opponent.json): {"opponent": {...}, "adaptive": {...}}, both
+// optional, unknown keys refused; what it leaves out keeps `defaults`.
+RallySettings rally_preset_from_json(const nlohmann::json& j, const std::string& context, RallySettings defaults = {});
+nlohmann::json rally_preset_to_json(const RallySettings& s);
+
 // Throws InputError unless the library is a table tennis library (any of its outcome spaces: the
 // screening, not the library's outcomes, says where each skill lands).
 RallyResult run_rallies(const SkillLibrary& library, const RallySettings& settings, ThreadPool* pool);

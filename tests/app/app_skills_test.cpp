@@ -65,6 +65,12 @@ TEST(AppSkills, ClickingAnOutcomePicksAndReplaysASkill) {
   h.at("library_size");  // the tab is in front
   h.at("picked");
   expect_golden(h, "app_skill_pick");
+
+  // A click in the workspace (drag tool, no obstacle there) asks for a middle joint there.
+  h.state().skills.clear_pick();
+  h.click(h.at("scene"));
+  ASSERT_TRUE(frames_until(h, [&] { return h.state().skills.picked().has_value(); }));
+  EXPECT_TRUE(h.state().skills.picked()->result.achieved.allFinite());
 }
 
 TEST(AppSkills, TableTennisRallyModeShowsTheMatch) {

@@ -110,7 +110,7 @@ PY
 expect 2 "unknown chooser" -- rally --library tt.json --chooser clever --out rally2
 expect 2 "unknown opponent" -- rally --library tt.json --opponent psychic --out rally2
 expect 2 "--rallies" -- rally --library tt.json --rallies 0 --out rally2
-printf '{"speed": -1}' >opp.json
+printf '{"opponent": {"speed": -1}}' >opp.json
 expect 2 "speed" -- rally --library tt.json --opponent-preset opp.json --out rally2
 
 [[ $fail -eq 0 ]] && echo "library, select and rally: all checks passed"

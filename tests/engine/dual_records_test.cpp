@@ -83,16 +83,18 @@ const std::vector<Record>& records() {
   return r;
 }
 
-TEST(DualRecords, TheReferenceSolverReproducesTheRecordsBitForBit) {
-  // Proves the fixture and its reconstruction: the dense solver, kept verbatim, finds exactly
-  // what it recorded.
+TEST(DualRecords, TheReferenceSolverReproducesTheRecords) {
+  // Proves the fixture and its reconstruction: the dense solver, kept verbatim, finds what it
+  // recorded, to round-off. Not bit for bit: glibc picks its exp and log at run time for the CPU
+  // (FMA or not), and on this machine's AMD EPYC the recorded weights differ by up to 3e-14 and
+  // the values in the last digit from those written on the machine that made the records.
   for (const Record& r : records()) {
     if (r.iteration == 0) continue;  // 100+ Newton steps of the dense solver; covered below
     const ReferenceEmpoweredDual reference(r.R, r.phi, r.features.evaluate(r.grid.points), r.grid.log_cell_volume,
                                            r.epsilon, r.beta);
     const DualSolution s = reference.solve(reference.solve_reps_eta(r.eta_previous), Vec::Zero(r.phi.cols()));
-    EXPECT_EQ(s.value, r.dual) << r.name;
-    EXPECT_EQ((s.weights - r.weights).cwiseAbs().maxCoeff(), 0.0) << r.name;
+    EXPECT_LE(std::abs(s.value - r.dual), 1e-12 * std::abs(r.dual)) << r.name;
+    EXPECT_LE((s.weights - r.weights).cwiseAbs().maxCoeff(), 1e-12) << r.name;
   }
 }
 

@@ -13,6 +13,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
 #include "engine/learning/table_preset.hpp"
+#include "engine/rally/rally.hpp"
 #include "engine/sweep/sweep_plan.hpp"
 
 namespace es {
@@ -120,6 +121,8 @@ TEST(Experiment, EveryShippedPresetLoads) {
     if (TablePreset::is_table(j)) {
       const TablePreset t = TablePreset::parse(j, entry.path().string());
       for (std::size_t i = 0; i < t.rows.size(); ++i) EXPECT_NO_THROW(t.row_config(i)) << t.rows[i].label;
+    } else if (j.contains("opponent")) {  // a rally preset
+      EXPECT_NO_THROW(rally_preset_from_json(j, entry.path().string())) << entry.path();
     } else if (j.contains("axes")) {  // a sweep preset: planning it checks every point's configuration
       EXPECT_NO_THROW(make_plan(SweepPreset::load(entry.path().string()))) << entry.path();
     } else {

@@ -84,7 +84,10 @@ TEST(Opponent, OptionsRejectUnknownKeysAndBadRanges) {
 // `rally` use without one.
 TEST(Opponent, ThePresetFileHoldsTheDefaults) {
   const nlohmann::json preset = load_json_file(std::string(ES_SOURCE_DIR) + "/assets/presets/opponent.json");
-  EXPECT_EQ(OpponentOptions::from_json(preset, "opponent.json").to_json(), OpponentOptions{}.to_json());
+  EXPECT_EQ(rally_preset_to_json(rally_preset_from_json(preset, "opponent.json")),
+            rally_preset_to_json(RallySettings{}));
+  EXPECT_THROW(rally_preset_from_json({{"oponent", nlohmann::json::object()}}, "typo"), InputError);
+  EXPECT_THROW(rally_preset_from_json({{"adaptive", {{"gamma", 2.0}}}}, "gamma"), InputError);
 }
 
 // A small table tennis library: samples of the task's initial policy (nearly all are returned).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ui/app/skills_panel.hpp"
 #include "ui/app/snapshot_views.hpp"
 #include "ui/draw/plot.hpp"
 #include "ui/views/outcome_view.hpp"
@@ -148,14 +149,7 @@ void draw_outcome_panel(AppState& st) {
   if (two_d && st.outcomes.ready() && ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
     const Vec target = click_camera.to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
-    const int refine = st.pick_refine > 0 ? std::max(kMinSamplesForRefine, st.pick_refine) : 0;
-    if (st.skills.skills() == 0) {
-      st.message("no skills collected yet: run an iteration first", true);
-    } else if (st.skills.pick(s, target, refine)) {
-      st.show_skills_tab = true;
-      st.message("picking the skill for outcome (" + std::to_string(target[0]) + ", " + std::to_string(target[1]) +
-                 ") from " + std::to_string(st.skills.skills()) + " skills");
-    }
+    request_pick(st, s, target);
   }
   ImGui::End();
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui/app/skills_panel.hpp"
 #include "ui/app/snapshot_views.hpp"
 #include "ui/views/reacher_view.hpp"
 #include "ui/views/table_tennis_view.hpp"
@@ -170,7 +171,12 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   const double tol = 4.0 / cam.pixels_per_unit.x();
   if (ImGui::IsItemHovered()) {
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+      // With the drag tool, a click on no obstacle and not on the target asks for a skill whose
+      // outcome (a joint position) lands there.
+      const bool pick = st.settings.tool == SceneTool::kSelect && st.editor.hit(world, tol) == ReacherEditor::kNone &&
+                        scene_outcomes(s);
       if (auto o = st.editor.press(world, st.settings.tool, tol)) st.learners.set_task_options(*o);
+      if (pick) request_pick(st, s, world);
     }
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Right)) {
       if (auto o = st.editor.remove(st.editor.hit(world, tol))) st.learners.set_task_options(*o);
@@ -234,6 +240,13 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
     st.orbit_initialised = true;
   }
   st.orbit.viewport = ui::TableTennisView::default_camera(panel).viewport;
+  if (top && ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && scene_outcomes(s)) {
+    // A click on the table top asks for a skill whose return lands there.
+    const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
+    const Eigen::Vector2d at =
+        ui::TableTopView::default_camera(d, panel).to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
+    request_pick(st, s, at);
+  }
   if (!top && !rally && ImGui::IsItemHovered()) {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) st.orbit.orbit(-io.MouseDelta.x * 0.01, io.MouseDelta.y * 0.01);

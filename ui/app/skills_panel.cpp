@@ -64,6 +64,23 @@ void rally_controls(AppState& st, const Snapshot& s) {
 
 }  // namespace
 
+void request_pick(AppState& st, const Snapshot& s, const Vec& target) {
+  const int refine = st.pick_refine > 0 ? std::max(kMinSamplesForRefine, st.pick_refine) : 0;
+  if (st.skills.skills() == 0) {
+    st.message("no skills collected yet: run an iteration first", true);
+  } else if (st.skills.pick(s, target, refine)) {
+    st.show_skills_tab = true;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "picking the skill for outcome (%.3f, %.3f) from %d skills", target[0], target[1],
+                  st.skills.skills());
+    st.message(buf);
+  }
+}
+
+bool scene_outcomes(const Snapshot& s) {
+  return !s.space.finite && s.space.dim == 2 && s.space.unit == "m";
+}
+
 void update_skills(AppState& st, const Snapshot& s) {
   st.skills.collect(s);
   const std::string error = st.skills.poll(ImGui::GetIO().DeltaTime);
