@@ -3,6 +3,7 @@
 // labels, axis labels with units, a title, a legend, a colour bar. Everything is drawn in frame
 // pixels into the current (overlay) layer; the data area is a Camera2D's viewport.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ui/draw/camera.hpp"
@@ -25,23 +26,48 @@ std::string tick_label(double value, double step);
 struct AxesLabels {
   std::string x, y, title;
   bool x_tick_labels = true;  // off when the caller labels categories itself
+  bool x_log10 = false;       // x values are log10 of the data: ticks labelled 1e−8, 1e−7, ...
+  // The y ticks (axis units) and their labels, for a scale of the caller's (symlog); empty: nice_ticks.
+  std::vector<std::pair<double, std::string>> y_ticks = {};
 };
 // Light grid lines at the ticks (draw before the data).
-void draw_grid(DrawList& dl, const Camera2D& cam);
+void draw_grid(DrawList& dl, const Camera2D& cam, const std::vector<std::pair<double, std::string>>* y_ticks = nullptr);
 // Frame, ticks, tick labels, axis labels and title (draw after the data).
 void draw_axes(DrawList& dl, const Font& font, const Camera2D& cam, const AxesLabels& labels,
                const PlotStyle& style = {});
 void draw_title(DrawList& dl, const Font& font, const Rect& panel, const std::string& title,
                 const PlotStyle& style = {});
 
+// Marker shapes for scatter plots, drawn in frame pixels (filled, or hollow: the outline only).
+// kCross: an x of two strokes (feature centres); kTick: a vertical stroke (centres on an axis).
+enum class Marker { kCircle, kSquare, kTriangle, kDiamond, kCross, kTick };
+void draw_marker(DrawList& dl, const Eigen::Vector2f& center, Marker marker, float size, Color color,
+                 bool hollow = false, Color outline = colors::kBlack);
+
 struct LegendEntry {
-  enum class Kind { kLine, kPoint, kBox } kind = Kind::kLine;
+  // kMarker: the shape of draw_marker (filled or hollow), so that a legend shows what the plot
+  // draws; kPoint: the renderer's round points (DrawList::point).
+  enum class Kind { kLine, kPoint, kBox, kMarker } kind = Kind::kLine;
   std::string label;
   Color color;
   Color outline = colors::kTransparent;
+  Marker marker = Marker::kCircle;
+  bool hollow = false;
+  bool line_too = false;  // kMarker on a line (a joined series)
 };
-// A boxed legend in the top-right (corner 1), top-left (0), bottom-left (2) or bottom-right (3)
-// of `area`.
+// The box draw_legend draws in the top-right (corner 1), top-left (0), bottom-left (2) or
+// bottom-right (3) of `area`.
+Rect legend_rect(const Font& font, const Rect& area, const std::vector<LegendEntry>& entries, int corner);
+// The corner whose legend box covers the fewest of `occupied` (frame pixels of the data: points,
+// curve vertices), ties to the earlier corner of `preference`.
+int emptiest_corner(const Font& font, const Rect& area, const std::vector<LegendEntry>& entries,
+                    const std::vector<Eigen::Vector2f>& occupied, const std::vector<int>& preference = {1, 0, 3, 2});
+// Whether the legend's box fits inside `area` with room to spare (else draw_legend_row above it).
+bool legend_fits(const Font& font, const Rect& area, const std::vector<LegendEntry>& entries);
+// The entries in one row starting at `at` (left, vertical centre), for a strip outside the axes.
+void draw_legend_row(DrawList& dl, const Font& font, const Eigen::Vector2f& at,
+                     const std::vector<LegendEntry>& entries);
+// A boxed legend in a corner of `area` (see legend_rect).
 void draw_legend(DrawList& dl, const Font& font, const Rect& area, const std::vector<LegendEntry>& entries,
                  int corner = 1);
 // A vertical colour bar with ticks for values lo..hi.
