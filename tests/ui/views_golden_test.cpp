@@ -1,6 +1,8 @@
 // Goldens of every view from fixed synthetic states (tests/golden/*.png).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/ui/golden.hpp"
 #include "tests/ui/synthetic.hpp"
 #include "tests/ui/test_renderer.hpp"
@@ -46,6 +48,23 @@ TEST(ViewGolden, OutcomeHeatmap) {
   expect_golden("outcomes_heatmap", dl);
 }
 
+// Samples that collapsed to a dot (REPS at the end of a reacher run: an outcome area of 1e-8
+// m^2): an inset zoomed to their extent, with its scale bar.
+TEST(ViewGolden, OutcomeCollapsedInset) {
+  OutcomeViewData d = testing::synthetic_outcomes_2d(testing::synthetic_reacher());
+  d.update.reset();
+  d.points.resize(30, 2);
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    const double t = static_cast<double>(i);
+    d.points(i, 0) = 2.9 + 6e-5 * std::sin(1.7 * t) * std::cos(0.3 * t);
+    d.points(i, 1) = 0.1 + 3e-5 * std::cos(2.3 * t);
+  }
+  d.title = "REPS: outcomes collapsed to a dot (synthetic)";
+  DrawList dl;
+  OutcomeView::draw(dl, d, OutcomeView::default_camera(d, kFrame), kFrame);
+  expect_golden("outcomes_collapsed", dl);
+}
+
 TEST(ViewGolden, OutcomeHistogram1D) {
   const OutcomeViewData d = testing::synthetic_outcomes_1d();
   DrawList dl;
@@ -64,6 +83,36 @@ TEST(ViewGolden, LearningCurves) {
   DrawList dl;
   CurvesView::draw(dl, testing::synthetic_curves(), Rect{0, 0, 1800, 560});
   expect_golden("curves", dl, 1800, 560);
+}
+
+// A reacher-like start: the reward from -2e5 to about -400 (a symlog axis, so that the ends of
+// the runs read apart), and a policy entropy that falls within 15 iterations and then moves by a
+// nat (the axis fitted to the later iterations, the start clipped and marked).
+TEST(ViewGolden, LearningCurvesSymlogAndClippedStart) {
+  CurvesData d;
+  d.title = "Learning curves with a steep start (synthetic)";
+  CurvesData::Metric reward{"reward_mean", "average reward [task units]", {}};
+  CurvesData::Metric entropy{"policy_entropy", "policy entropy [nats]", {}};
+  for (int r = 0; r < 3; ++r) {
+    CurveSeries sr, se;
+    sr.label = se.label = r == 0 ? "reps" : r == 1 ? "more" : "empowered, \u03b2 = 1000";
+    sr.trials = se.trials = 5;
+    for (int it = 0; it < 75; ++it) {
+      const double rate = r == 1 ? 0.12 : 0.6;
+      sr.iteration.push_back(it);
+      sr.mean.push_back(-2e5 * std::exp(-rate * it) - 300 - 90 * r);
+      sr.std.push_back(0.2 * (2e5 * std::exp(-rate * it)) + 20);
+      se.iteration.push_back(it);
+      se.mean.push_back(40 - 290 * (1 - std::exp(-0.3 * it)) - 0.02 * it + 1.5 * r);
+      se.std.push_back(0.3);
+    }
+    reward.runs.push_back(sr);
+    entropy.runs.push_back(se);
+  }
+  d.metrics = {reward, entropy};
+  DrawList dl;
+  CurvesView::draw(dl, d, Rect{0, 0, 1400, 560});
+  expect_golden("curves_steep_start", dl, 1400, 560);
 }
 
 TEST(ViewGolden, TableTennisScene) {

@@ -73,7 +73,7 @@ ui::CurvesData curves_data(const std::vector<std::shared_ptr<const Snapshot>>& l
     const char* label;
     double IterationMetrics::*field;
   };
-  static const Column kColumns[] = {{"reward_mean", "mean reward", &IterationMetrics::reward_mean},
+  static const Column kColumns[] = {{"reward_mean", "mean reward [task units]", &IterationMetrics::reward_mean},
                                     {"policy_entropy", "policy entropy [nats]", &IterationMetrics::policy_entropy},
                                     {"outcome_entropy", "outcome entropy [nats]", &IterationMetrics::outcome_entropy}};
   ui::CurvesData data;

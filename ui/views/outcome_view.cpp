@@ -48,6 +48,98 @@ void draw_heatmap(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam) {
   }
 }
 
+// The samples' extent in world units (0 x 0 without samples).
+Eigen::Vector2d sample_extent(const OutcomeViewData& d) {
+  if (d.points.rows() == 0 || d.points.cols() < 2) return Eigen::Vector2d::Zero();
+  return (d.points.leftCols(2).colwise().maxCoeff() - d.points.leftCols(2).colwise().minCoeff()).transpose();
+}
+
+// Samples that have collapsed to a dot: all within a few pixels.
+bool collapsed(const OutcomeViewData& d, const Camera2D& cam) {
+  if (d.points.rows() < 2) return false;
+  const Eigen::Vector2d e = sample_extent(d);
+  return e.x() * cam.pixels_per_unit.x() < 10 && e.y() * cam.pixels_per_unit.y() < 10;
+}
+
+std::string length_text(double v, const std::string& unit) {
+  char buf[40];
+  if (v >= 0.01 && v < 1000) {
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+  } else {
+    const int e = static_cast<int>(std::floor(std::log10(v) + 1e-9));
+    const double m = v / std::pow(10.0, e);
+    std::snprintf(buf, sizeof buf, "%ge%d", std::round(m * 10) / 10, e);
+  }
+  std::string s = buf;
+  for (std::size_t p = s.find('-'); p != std::string::npos; p = s.find('-', p)) s.replace(p, 1, "\u2212");
+  return unit.empty() ? s : s + " " + unit;
+}
+
+// An inset zoomed to the samples' extent (equal scales), in the corner of the axes farthest from
+// them and from the legend, a box around the samples in the main plot, and a scale bar.
+void draw_inset(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const Font& font, const Rect& legend,
+                const std::vector<Eigen::Vector2f>& occupied) {
+  const Rect& a = cam.viewport;
+  const float side = std::min(230.0f, 0.42f * std::min(a.w, a.h));
+  const Rect candidates[] = {{a.right() - side - 12, a.bottom() - side - 12, side, side},
+                             {a.x + 12, a.bottom() - side - 12, side, side},
+                             {a.right() - side - 12, a.y + 12, side, side},
+                             {a.x + 12, a.y + 12, side, side}};
+  const auto overlaps = [](const Rect& p, const Rect& q) {
+    return p.x < q.right() && q.x < p.right() && p.y < q.bottom() && q.y < p.bottom();
+  };
+  Rect box = candidates[0];
+  float best = -1;
+  const Eigen::Vector2f dot = cam.to_pixel({d.points(0, 0), d.points(0, 1)});
+  for (const Rect& c : candidates) {
+    if (overlaps(c, legend)) continue;
+    bool covers = false;
+    for (const auto& p : occupied)
+      covers = covers || (p.x() >= c.x - 8 && p.x() <= c.right() + 8 && p.y() >= c.y - 8 && p.y() <= c.bottom() + 8);
+    if (covers) continue;
+    const float dist = (Eigen::Vector2f(c.x + 0.5f * c.w, c.y + 0.5f * c.h) - dot).norm();
+    if (dist > best) best = dist, box = c;
+  }
+  const Eigen::Vector2d lo = d.points.leftCols(2).colwise().minCoeff().transpose();
+  const Eigen::Vector2d hi = d.points.leftCols(2).colwise().maxCoeff().transpose();
+  Eigen::Vector2d e = hi - lo;
+  const double span = std::max({e.x(), e.y(), 1e-12 * std::max(1.0, lo.norm())});
+  const Eigen::Vector2d mid = 0.5 * (lo + hi);
+  const Rect inner = box.inset(10, 26, 10, 30);
+  const Camera2D zoom = Camera2D::fit(inner, mid - Eigen::Vector2d::Constant(0.6 * span),
+                                      mid + Eigen::Vector2d::Constant(0.6 * span), true);
+  // The samples' place in the main plot, and a leader to the inset.
+  const Eigen::Vector2f p0 = cam.to_pixel(lo), p1 = cam.to_pixel(hi);
+  const float cx = 0.5f * (p0.x() + p1.x()), cy = 0.5f * (p0.y() + p1.y());
+  const Color ink = Color::rgb(0x303030);
+  dl.begin_overlay(a);
+  dl.rect_outline(cx - 9, cy - 9, cx + 9, cy + 9, colors::kWhite, 3.0f);
+  dl.rect_outline(cx - 9, cy - 9, cx + 9, cy + 9, ink, 1.5f);
+  const Eigen::Vector2f target(std::clamp(cx, box.x, box.right()), std::clamp(cy, box.y, box.bottom()));
+  dl.line(Eigen::Vector2f(cx, cy), target, ink.with_alpha(160), 1.2f);
+  dl.begin_overlay(a);
+  dl.rect_filled(box.x, box.y, box.right(), box.bottom(), colors::kWhite.with_alpha(240));
+  dl.rect_outline(box.x, box.y, box.right(), box.bottom(), ink, 1.5f);
+  dl.begin_overlay(inner);
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) {
+    dl.point(zoom.to_pixel({d.points(i, 0), d.points(i, 1)}), Color::rgb(0x1f77b4), 7.0f, colors::kBlack);
+  }
+  dl.begin_overlay(a);
+  // Scale bar: 1, 2 or 5 times a power of ten, about a third of the inset.
+  const double target_len = 0.35 * inner.w / zoom.pixels_per_unit.x();
+  const double mag = std::pow(10.0, std::floor(std::log10(target_len)));
+  const double r = target_len / mag;
+  const double len = (r < 2 ? 1 : r < 5 ? 2 : 5) * mag;
+  const float bar_px = static_cast<float>(len * zoom.pixels_per_unit.x());
+  const float bx = box.x + 12, by = box.bottom() - 14;
+  dl.line(Eigen::Vector2f(bx, by), Eigen::Vector2f(bx + bar_px, by), ink, 2.5f);
+  dl.line(Eigen::Vector2f(bx, by - 4), Eigen::Vector2f(bx, by + 4), ink, 1.5f);
+  dl.line(Eigen::Vector2f(bx + bar_px, by - 4), Eigen::Vector2f(bx + bar_px, by + 4), ink, 1.5f);
+  font.draw(dl, {bx + bar_px + 6, by}, length_text(len, d.unit), {.size = 13, .align_y = 0.5f});
+  const double factor = zoom.pixels_per_unit.x() / cam.pixels_per_unit.x();
+  font.draw(dl, {box.x + 8, box.y + 6}, "samples, zoomed \u00d7" + length_text(factor, ""), {.size = 13});
+}
+
 void draw_2d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const Rect& panel, const Font& font) {
   dl.begin_overlay(panel);
   const bool density = has_density(d);
@@ -78,9 +170,15 @@ void draw_2d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const 
   std::vector<LegendEntry> legend = {
       {LegendEntry::Kind::kPoint, "outcomes of the samples", density ? kSample : Color::rgb(0x1f77b4), colors::kBlack}};
   if (d.update && d.update->centers.rows() > 0) {
-    legend.push_back({LegendEntry::Kind::kLine, "feature centres", kCentre});
+    LegendEntry centres{LegendEntry::Kind::kMarker, "feature centres", kCentre};
+    centres.marker = Marker::kCross;
+    legend.push_back(centres);
   }
-  draw_legend(dl, font, cam.viewport, legend, 0);
+  std::vector<Eigen::Vector2f> occupied;
+  for (Eigen::Index i = 0; i < d.points.rows(); ++i) occupied.push_back(cam.to_pixel({d.points(i, 0), d.points(i, 1)}));
+  const int corner = emptiest_corner(font, cam.viewport, legend, occupied, {0, 1, 2, 3});
+  draw_legend(dl, font, cam.viewport, legend, corner);
+  if (collapsed(d, cam)) draw_inset(dl, d, cam, font, legend_rect(font, cam.viewport, legend, corner), occupied);
   if (density) {
     const Rect& a = cam.viewport;
     draw_colorbar(dl, font, Rect{a.right() + 18, a.y + 24, 16, a.h - 24}, 0.0, 1.0, "p(o)/max", viridis);
@@ -155,9 +253,20 @@ void draw_1d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const 
                       kCentre, colors::kBlack});
   }
   if (d.update && !d.finite && d.update->centers.rows() > 0) {
-    legend.push_back({LegendEntry::Kind::kLine, "feature centres", Color::rgb(0x202020)});
+    LegendEntry centres{LegendEntry::Kind::kMarker, "feature centres (ticks on the axis)", Color::rgb(0x202020)};
+    centres.marker = Marker::kTick;
+    legend.push_back(centres);
   }
-  draw_legend(dl, font, cam.viewport, legend, 1);
+  // The corner whose box covers the fewest bars (sampled up their height).
+  std::vector<Eigen::Vector2f> occupied;
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    for (int k = 0; k <= 8; ++k) {
+      for (const double x : {edges[b], 0.5 * (edges[b] + edges[b + 1]), edges[b + 1]}) {
+        if (counts[b] > 0) occupied.push_back(cam.to_pixel({x, counts[b] * k / 8.0}));
+      }
+    }
+  }
+  draw_legend(dl, font, cam.viewport, legend, emptiest_corner(font, cam.viewport, legend, occupied, {1, 0, 3, 2}));
 }
 
 struct Histogram {
