@@ -46,6 +46,12 @@ target_link_libraries(es_ui PUBLIC es_engine es_glad PkgConfig::IMGUI PRIVATE Pk
 set(UI_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/draw/font_data.cpp PROPERTIES
   COMPILE_DEFINITIONS "ES_FONT_PATH=\"${UI_FONT}\"" OBJECT_DEPENDS ${UI_FONT})
+# The paper's tables (their "paper" numbers) for fig_front.png, linked in the same way.
+set(UI_PAPER_TABLE1 ${PROJECT_SOURCE_DIR}/assets/presets/reacher_table1.json)
+set(UI_PAPER_TABLE2 ${PROJECT_SOURCE_DIR}/assets/presets/table_tennis_table2.json)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/export/paper_tables.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ES_PAPER_TABLE1=\"${UI_PAPER_TABLE1}\";ES_PAPER_TABLE2=\"${UI_PAPER_TABLE2}\""
+  OBJECT_DEPENDS "${UI_PAPER_TABLE1};${UI_PAPER_TABLE2}")
 
 # --- Dear ImGui's OpenGL3 backend against our glad loader (Debian's libimgui.a has one whose
 # built-in loader dlopens libGL and fails under OSMesa). ---

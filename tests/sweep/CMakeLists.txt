@@ -3,6 +3,7 @@
 #   sweep_reference      one machine: unsharded, --shard for N = 2 and 3, all merged byte for byte
 #                        (the fixture the next two compare against)
 #   sweep_cli            exit codes, bad presets, plans that grow, status and the sbatch file
+#   sweep_figures        `figures --sweep`: fig_front.png of the reference sweep, its bad input
 #   sweep_gnu_parallel   GNU parallel --joblog with --resume / --resume-failed after killed jobs
 #   sweep_slurm_cluster  a real single-node Slurm cluster (label cluster): an array job, one task
 #                        cancelled half way, resubmitted
@@ -19,6 +20,8 @@ if(TARGET empowered)
   set_tests_properties(sweep_reference PROPERTIES LABELS sweep FIXTURES_SETUP sweep_reference TIMEOUT 300)
   add_test(NAME sweep_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli_test.sh ${SWEEP_TEST_ARGS})
   set_tests_properties(sweep_cli PROPERTIES LABELS sweep TIMEOUT 300)
+  add_test(NAME sweep_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep_figures_test.sh ${SWEEP_TEST_ARGS})
+  set_tests_properties(sweep_figures PROPERTIES LABELS sweep FIXTURES_REQUIRED sweep_reference TIMEOUT 300)
   add_test(NAME sweep_gnu_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gnu_parallel_test.sh ${SWEEP_TEST_ARGS})
   set_tests_properties(sweep_gnu_parallel PROPERTIES LABELS sweep FIXTURES_REQUIRED sweep_reference
                                                      SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -1,0 +1,59 @@
+#pragma once
+// `empowered figures --sweep DIR`: fig_front.png, the reward-diversity trade-off of a sweep, from
+// DIR/front.json (`empowered sweep merge`) and DIR/plan.json.
+//   left   final reward against outcome entropy, one point per setting with error bars of one
+//          standard deviation over its seeds on both axes; REPS (squares), MORE (triangles) and
+//          Empowered Skills (circles, joined in beta order, beta written beside each point); the
+//          non-dominated settings joined by a wide band; the paper's rows as hollow markers when
+//          the sweep's task and outcome are those of Table I or Table II
+//   right  final reward against outcome area (log scale), the same markers
+//   legend in a column of its own, right of the panels, so that it covers no data
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ui/export/figures.hpp"
+
+namespace es::ui {
+
+struct MeanStd {
+  double mean = 0, std = 0;
+};
+
+struct FrontSetting {
+  std::string algorithm;       // "reps", "more", "empowered"
+  std::optional<double> beta;  // the algorithms that use it (paper units)
+  std::string series;          // the setting without beta ("" when beta is its only other axis)
+  MeanStd reward, outcome_entropy, outcome_area;
+  bool non_dominated = false;
+  int seeds = 0, seeds_done = 0;
+};
+
+struct PaperRow {
+  std::string label, algorithm;
+  std::optional<double> beta;
+  MeanStd reward, outcome_entropy;
+};
+
+struct FrontData {
+  std::string title, task, outcome;
+  std::string area_unit;               // e.g. "m²" (a 1-D outcome's range: its unit)
+  std::vector<FrontSetting> settings;  // the settings with at least one finished seed, front.json's order
+  std::vector<PaperRow> paper;         // empty when no paper table matches
+  std::string paper_table;             // "Table I" / "Table II"
+  int points = 0, done = 0;
+};
+
+// Reads DIR/front.json and DIR/plan.json; es::InputError naming the file for a directory that is
+// not a sweep, a sweep not merged yet, a damaged front.json, or a front without a finished setting.
+FrontData load_front(const std::filesystem::path& sweep_dir);
+// The paper's rows (assets/presets/reacher_table1.json, table_tennis_table2.json, built in) for a
+// task and outcome; empty when neither table is of them.
+std::vector<PaperRow> paper_rows(const std::string& task, const std::string& outcome, std::string* table = nullptr);
+
+FigureFile front_figure(const FrontData& data);
+// "10", "31.6", "3162", "1e4", "3.16e4".
+std::string beta_text(double beta);
+
+}  // namespace es::ui
