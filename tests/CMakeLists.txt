@@ -5,6 +5,9 @@ find_package(GTest REQUIRED)
 # Formatting is part of the suite: an unformatted file fails it (label lint).
 add_test(NAME format_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_format.sh)
 set_tests_properties(format_check PROPERTIES LABELS lint)
+# No task or algorithm name compared outside its registration files (issue 10).
+add_test(NAME name_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_names.sh)
+set_tests_properties(name_check PROPERTIES LABELS lint)
 include(GoogleTest)
 
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/bench/bench.hpp"
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_dual_reference.hpp"
 #include "engine/algorithms/empowered_update.hpp"
 #include "engine/core/thread_pool.hpp"
@@ -88,9 +89,10 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
 
   // One update of each algorithm on a realistic sample set (the 10th iteration of a run), with
   // the update object kept from call to call as a run keeps it.
-  for (const std::string algo : {"reps", "empowered", "more"}) {
+  for (const AlgorithmEntry& a : algorithm_registry()) {
+    const std::string& algo = a.name;
     for (const double beta : {kBeta, kLargeBeta}) {
-      if (algo != "empowered" && beta != kBeta) continue;
+      if (!a.uses_beta && beta != kBeta) continue;
       Learner learner(task, algo, "middle-joint", 50, 1, 0);
       const UpdateSettings s = settings(beta);
       for (int i = 0; i < 9; ++i) learner.step(s, nullptr, false);

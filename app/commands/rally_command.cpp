@@ -1,6 +1,8 @@
 // `empowered rally`: rallies between skills picked from a table tennis library and a predicting
 // opponent (engine/rally/rally.hpp). Writes DIR/rallies.csv (one line per rally) and
 // DIR/summary.json (the fractions), as a whole.
+#include <unistd.h>
+
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -8,6 +10,7 @@
 
 #include "app/commands/commands.hpp"
 #include "app/commands/flag_values.hpp"
+#include "app/commands/progress_bar.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/limits.hpp"
@@ -60,7 +63,9 @@ void add_rally_command(CLI::App& app) {
     const SkillLibrary library = read_library(o->library);
     ThreadPool pool(threads > 0 ? static_cast<std::size_t>(threads)
                                 : std::max<std::size_t>(1, std::thread::hardware_concurrency()));
-    const RallyResult r = run_rallies(library, s, &pool);
+    ProgressBar bar("rally", s.rallies, isatty(STDERR_FILENO));
+    const RallyResult r = run_rallies(library, s, &pool, [&bar] { bar.tick(); });
+    bar.finish();
     const nlohmann::json summary = rally_summary_json(r, library, s);
     write_directory_atomically(o->out, [&](const std::filesystem::path& staging) {
       write_file_atomically(staging / "rallies.csv", rally_log_csv(r));

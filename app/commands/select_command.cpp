@@ -2,6 +2,8 @@
 // measured (engine/library/skill_selection.hpp). One target (--target X[,Y]), or a batch drawn
 // inside the library's reach or over the task's region of interest (--targets hull|region
 // --count N) with the median and 90th percentile distance between requested and achieved outcome.
+#include <unistd.h>
+
 #include <algorithm>
 #include <iostream>
 #include <sstream>
@@ -9,6 +11,7 @@
 
 #include "app/commands/commands.hpp"
 #include "app/commands/flag_values.hpp"
+#include "app/commands/progress_bar.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
@@ -120,7 +123,14 @@ void add_select_command(CLI::App& app) {
       return;
     }
     const int count = static_cast<int>(integer_flag("--count", o->count, 1, limits::kMaxSelectTargets));
+    // Rollouts of the batch, capped so that a typo cannot ask for days of simulation.
+    const long long rollouts = static_cast<long long>(count) * (1 + s.refine);
+    if (rollouts > limits::kMaxSelectRollouts) {
+      throw InputError("--count " + std::to_string(count) + " x (1 + --refine " + std::to_string(s.refine) + ") = " +
+                       std::to_string(rollouts) + " rollouts; at most " + std::to_string(limits::kMaxSelectRollouts));
+    }
     const std::vector<Vec> targets = draw_targets(o->targets, reach, space, count, s.seed);
+    ProgressBar bar("select", count, isatty(STDERR_FILENO));
     std::vector<SelectionResult> results(targets.size());
     ThreadPool pool(threads > 0 ? static_cast<std::size_t>(threads)
                                 : std::max<std::size_t>(1, std::thread::hardware_concurrency()));
@@ -128,7 +138,9 @@ void add_select_command(CLI::App& app) {
       SelectionSettings si = s;
       si.seed = mix_seed(s.seed, i + 1);
       results[i] = select_skill(task, library, reach, targets[i], si);
+      bar.tick();
     });
+    bar.finish();
     std::vector<double> d, d0;
     int outside = 0;
     nlohmann::json list = nlohmann::json::array();

@@ -12,6 +12,7 @@
 #include "app/commands/commands.hpp"
 #include "app/commands/flag_values.hpp"
 #include "app/commands/progress_bar.hpp"
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/limits.hpp"
@@ -126,7 +127,7 @@ void add_table_command(CLI::App& app) {
     // geometric means across trials (see ExperimentResult::outcome_area_geomean).
     double reps_area = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (rows[i].config.algorithm == "reps") {
+      if (find_algorithm(rows[i].config.algorithm).area_baseline) {
         reps_area = results[i].outcome_area_geomean;
         break;
       }

@@ -5,8 +5,10 @@
 #include <cstdio>
 #include <string>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_dual.hpp"
 #include "engine/algorithms/reps_update.hpp"
+#include "engine/core/limits.hpp"
 #include "engine/outcomes/rbf_features.hpp"
 
 namespace es {
@@ -136,6 +138,17 @@ Gaussian EmpoweredUpdate::update(const UpdateInput& in, const UpdateSettings& s,
   }
   eta_ = sol.eta;
   return fit_dual_solution(in, s, sol, report);
+}
+
+AlgorithmEntry empowered_algorithm() {
+  AlgorithmEntry e;
+  e.name = "empowered";
+  e.label = "Empowered Skills";
+  e.description = "REPS with beta times the outcome entropy (the dual of eq. 7)";
+  e.uses_beta = true;
+  e.max_parameter_dim = limits::kMaxParameterDim;
+  e.make = [] { return std::make_unique<EmpoweredUpdate>(); };
+  return e;
 }
 
 }  // namespace es

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <numbers>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_dual.hpp"
 #include "engine/algorithms/reps_update.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
+#include "engine/core/limits.hpp"
 
 namespace es {
 namespace {
@@ -206,6 +208,18 @@ Gaussian MoreUpdate::update(const UpdateInput& in, const UpdateSettings& s, Upda
   report.sample_kl = 0.0;
   report.dual = 0.0;
   return next;
+}
+
+AlgorithmEntry more_algorithm() {
+  AlgorithmEntry e;
+  e.name = "more";
+  e.label = "MORE";
+  e.description = "MORE: a learned quadratic reward model, KL and entropy bounds";
+  e.kl_bounded_weights = false;
+  e.keeps_pool = true;
+  e.max_parameter_dim = limits::kMaxMoreParameterDim;
+  e.make = [] { return std::make_unique<MoreUpdate>(); };
+  return e;
 }
 
 }  // namespace es

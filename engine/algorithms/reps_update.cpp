@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_dual.hpp"
+#include "engine/core/limits.hpp"
 #include "engine/policy/kl_projection.hpp"
 #include "engine/policy/weighted_ml.hpp"
 
@@ -56,6 +58,17 @@ Gaussian RepsUpdate::update(const UpdateInput& in, const UpdateSettings& s, Upda
   const DualSolution sol = EmpoweredDual(in.rewards, s.epsilon).solve(eta_, Vec());
   eta_ = sol.eta;
   return fit_dual_solution(in, s, sol, report);
+}
+
+AlgorithmEntry reps_algorithm() {
+  AlgorithmEntry e;
+  e.name = "reps";
+  e.label = "REPS";
+  e.description = "episodic REPS: w ~ exp(R / eta) under the KL bound epsilon";
+  e.area_baseline = true;
+  e.max_parameter_dim = limits::kMaxParameterDim;
+  e.make = [] { return std::make_unique<RepsUpdate>(); };
+  return e;
 }
 
 }  // namespace es

@@ -73,6 +73,8 @@ inline constexpr int kMaxLibrarySkills = 100 * kMaxSamples;
 // `select`: rollouts of the refining search per target, and targets of one batch.
 inline constexpr int kMaxRefineRollouts = 100000;
 inline constexpr int kMaxSelectTargets = 100000;
+// ... and rollouts of one batch, targets x (1 + refine): about 3 hours of table tennis on 2 cores.
+inline constexpr long long kMaxSelectRollouts = 10000000;
 // `rally`: rallies of one match, and the opponent's memory.
 inline constexpr int kMaxRallies = 1000000;
 inline constexpr int kMaxOpponentMemory = 10000;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/policy_update.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/json_options.hpp"
@@ -79,11 +80,11 @@ ExperimentConfig ExperimentConfig::from_json(const nlohmann::json& j, const std:
 }
 
 void check_algorithm_fits(const std::string& algorithm, const Task& task) {
-  if (algorithm == "more" && task.parameter_dim() > limits::kMaxMoreParameterDim) {
-    throw InputError("MORE fits a full quadratic model of the " + std::to_string(task.parameter_dim()) +
-                     " policy parameters, more than the limit of " + std::to_string(limits::kMaxMoreParameterDim) +
-                     " (its normal matrix would not fit in memory): use fewer links or basis functions, or reps or "
-                     "empowered");
+  const AlgorithmEntry& a = find_algorithm(algorithm);
+  if (task.parameter_dim() > a.max_parameter_dim) {
+    throw InputError(a.label + " fits a model of the " + std::to_string(task.parameter_dim()) +
+                     " policy parameters, more than its limit of " + std::to_string(a.max_parameter_dim) +
+                     " (its model would not fit in memory): use fewer links or basis functions, or another algorithm");
   }
 }
 
@@ -112,7 +113,8 @@ void ExperimentConfig::validate() const {
         format_number(update.epsilon) + ")");
   // The sample weights' KL to the uniform distribution is at most log N (all weight on one
   // sample): a bound at or beyond it does not bind and the weighted ML estimate degenerates.
-  if (algorithm != "more" && update.epsilon >= std::log(static_cast<double>(samples))) {
+  const AlgorithmEntry* a = algorithm_or_null(algorithm);
+  if (a && a->kl_bounded_weights && update.epsilon >= std::log(static_cast<double>(samples))) {
     bad("epsilon (" + format_number(update.epsilon) +
         ") must be below log(samples) = " + format_number(std::log(static_cast<double>(samples))) +
         ": beyond it the KL bound cannot bind and the " + algorithm + " weights go to a single sample");

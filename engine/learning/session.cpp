@@ -6,6 +6,7 @@
 #include <limits>
 #include <random>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
@@ -317,7 +318,7 @@ void check_update_state(const nlohmann::json& j, const ExperimentConfig& config,
   const std::string what = context + ": 'update_state'";
   if (!j.is_object()) throw InputError(what + " must be a JSON object");
   OptionReader r(j, what);
-  if (config.algorithm == "more") {
+  if (find_algorithm(config.algorithm).keeps_pool) {
     const auto* thetas = r.raw("pool_theta");
     const auto* rewards = r.raw("pool_reward");
     const std::size_t n = thetas ? (thetas->is_array() ? thetas->size() : 0) : 0;

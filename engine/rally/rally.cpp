@@ -53,7 +53,8 @@ nlohmann::json rally_preset_to_json(const RallySettings& s) {
             {"min_uses_for_miss_rate", s.adaptive.min_uses_for_miss_rate}}}};
 }
 
-RallyResult run_rallies(const SkillLibrary& library, const RallySettings& s, ThreadPool* pool) {
+RallyResult run_rallies(const SkillLibrary& library, const RallySettings& s, ThreadPool* pool,
+                        const std::function<void()>& on_rally) {
   if (s.rallies < 1 || s.rallies > limits::kMaxRallies) {
     throw InputError("rallies must be in [1, " + std::to_string(limits::kMaxRallies) + "] (got " +
                      std::to_string(s.rallies) + ")");
@@ -104,6 +105,7 @@ RallyResult run_rallies(const SkillLibrary& library, const RallySettings& s, Thr
     reached += rec.reached;
     won += rec.won;
     res.log.push_back(rec);
+    if (on_rally) on_rally();
   }
   RallySummary& sum = res.summary;
   sum.rallies = s.rallies;

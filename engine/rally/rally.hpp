@@ -14,6 +14,7 @@
 // (each choice depends on the last); the screening runs on the pool, and nothing depends on the
 // number of threads.
 #include <Eigen/Core>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -73,7 +74,9 @@ nlohmann::json rally_preset_to_json(const RallySettings& s);
 
 // Throws InputError unless the library is a table tennis library (any of its outcome spaces: the
 // screening, not the library's outcomes, says where each skill lands).
-RallyResult run_rallies(const SkillLibrary& library, const RallySettings& settings, ThreadPool* pool);
+// `on_rally` (optional) is called after each rally (progress bars).
+RallyResult run_rallies(const SkillLibrary& library, const RallySettings& settings, ThreadPool* pool,
+                        const std::function<void()>& on_rally = {});
 
 nlohmann::json rally_summary_json(const RallyResult& r, const SkillLibrary& library, const RallySettings& s);
 // One line per rally: rally,skill,cell,landing_x,landing_y,on_table,flight_time,prediction_x,...

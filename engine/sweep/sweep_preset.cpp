@@ -4,6 +4,7 @@
 #include <limits>
 #include <set>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/policy_update.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -89,7 +90,8 @@ SweepSeeds parse_seeds(const nlohmann::json& v, const std::string& context) {
 }  // namespace
 
 bool algorithm_uses_beta(const std::string& algorithm) {
-  return algorithm == "empowered";
+  const AlgorithmEntry* a = algorithm_or_null(algorithm);
+  return a && a->uses_beta;
 }
 
 std::vector<nlohmann::json> range_values(const nlohmann::json& range, const std::string& context) {

@@ -80,6 +80,7 @@ expect 2 "--target" -- select --library lib.json --target 1,
 expect 2 "either --target" -- select --library lib.json
 expect 2 "--refine" -- select --library lib.json --target "$inside" --refine 2
 expect 2 "'hull' or 'region'" -- select --library lib.json --targets everywhere
+expect 2 "rollouts; at most" -- select --library lib.json --targets hull --count 100000 --refine 1000
 python3 -c '
 import json; l = json.load(open("lib.json"))
 for k in ("theta", "outcome", "reward", "iteration"): l["skills"][k] = []

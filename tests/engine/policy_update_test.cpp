@@ -1,9 +1,11 @@
 // The policy updates on problems whose answer is known.
 #include <gtest/gtest.h>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_update.hpp"
 #include "engine/algorithms/more_update.hpp"
 #include "engine/algorithms/reps_update.hpp"
+#include "engine/core/error.hpp"
 #include "tests/engine/box_space.hpp"
 
 namespace es {
@@ -147,6 +149,36 @@ TEST(More, KeepsTheKlBoundAndTheEntropySchedule) {
     pi = next;
   }
   EXPECT_LT((pi.mean() - optimum).norm(), 0.2);
+}
+
+}  // namespace
+}  // namespace es
+
+namespace es {
+namespace {
+
+// The algorithm registry: every entry builds the update it names, and what the UI and the checks
+// ask of an algorithm is stated by it, not derived from its name elsewhere.
+TEST(AlgorithmRegistry, EveryEntryBuildsItsUpdateAndDescribesItself) {
+  ASSERT_EQ(algorithm_registry().size(), policy_update_names().size());
+  for (const AlgorithmEntry& e : algorithm_registry()) {
+    EXPECT_EQ(e.make()->name(), e.name);
+    EXPECT_FALSE(e.label.empty());
+    EXPECT_GT(e.max_parameter_dim, 0);
+    EXPECT_EQ(&find_algorithm(e.name), &e);
+  }
+  EXPECT_TRUE(find_algorithm("empowered").uses_beta);
+  EXPECT_FALSE(find_algorithm("reps").uses_beta);
+  EXPECT_TRUE(find_algorithm("more").keeps_pool);
+  EXPECT_FALSE(find_algorithm("more").kl_bounded_weights);
+  EXPECT_LT(find_algorithm("more").max_parameter_dim, find_algorithm("reps").max_parameter_dim);
+  EXPECT_EQ(algorithm_or_null("cma-es"), nullptr);
+  try {
+    find_algorithm("cma-es");
+    ADD_FAILURE() << "an unknown algorithm was found";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("reps, empowered, more"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

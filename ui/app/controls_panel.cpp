@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/policy_update.hpp"
 #include "engine/tasks/task_registry.hpp"
 #include "ui/app/file_actions.hpp"
@@ -64,7 +65,7 @@ void learner_section(AppState& st, const Snapshot& s) {
   // beta: logarithmic from 1 to 1e5 with 0 at the left end (ImGui maps v_min = 0 to the
   // smallest value the format shows, here 1, so the first pixel is beta = 0).
   float beta = static_cast<float>(req.beta.value_or(s.config.update.beta));
-  ImGui::BeginDisabled(algorithm != "empowered");
+  ImGui::BeginDisabled(!find_algorithm(algorithm).uses_beta);
   if (ImGui::SliderFloat("\xce\xb2 (entropy)", &beta, 0.0f, 1e5f, "%.0f", ImGuiSliderFlags_Logarithmic)) {
     session.set_beta(beta);
     req.beta = static_cast<double>(beta);

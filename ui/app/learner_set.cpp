@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "engine/algorithms/algorithm_registry.hpp"
+
 namespace es::app {
 
 LearnerSet::LearnerSet(ExperimentConfig config, bool start_paused) : paused_(start_paused) {
@@ -100,7 +102,7 @@ void LearnerSet::reset(std::uint64_t seed) {
 }
 
 std::string LearnerSet::label(const ExperimentConfig& c) {
-  if (c.algorithm != "empowered") return c.algorithm;
+  if (!find_algorithm(c.algorithm).uses_beta) return c.algorithm;
   char buf[64];
   std::snprintf(buf, sizeof buf, "empowered, \xce\xb2 = %g", c.update.beta);
   return buf;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
@@ -150,7 +151,7 @@ LastUpdate read_last_update(const nlohmann::json& u, const std::string& what, Ei
 
 std::string RunData::label() const {
   std::string s = algorithm;
-  if (algorithm == "empowered") {
+  if (const AlgorithmEntry* a = algorithm_or_null(algorithm); a && a->uses_beta) {
     char buf[64];
     std::snprintf(buf, sizeof buf, ", \u03b2 = %g", beta);
     s += buf;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/learning/table_preset.hpp"
@@ -25,26 +26,51 @@ namespace {
 constexpr float kWidth = 1800, kHeight = 760, kTop = 44, kLeftW = 840, kRightW = 660;
 const Color kFrontBand = Color::rgb(0xffbf47, 150);
 
+// Styles come from the algorithm registry: each reference algorithm (no beta) gets the next
+// colour and marker of its own, in registry order; the beta algorithm's series share circles in a
+// palette of their own; an algorithm this build does not know is a grey diamond.
+int reference_index(const std::string& algorithm) {
+  int k = 0;
+  for (const AlgorithmEntry& e : algorithm_registry()) {
+    if (e.uses_beta) continue;
+    if (e.name == algorithm) return k;
+    ++k;
+  }
+  return -1;
+}
+
+bool uses_beta(const std::string& algorithm) {
+  const AlgorithmEntry* a = algorithm_or_null(algorithm);
+  return a && a->uses_beta;
+}
+
 Color algorithm_color(const std::string& algorithm, int series) {
-  if (algorithm == "reps") return Color::rgb(0xd62728);
-  if (algorithm == "more") return Color::rgb(0x2ca02c);
-  static const Color empowered[] = {Color::rgb(0x1f77b4), Color::rgb(0x9467bd), Color::rgb(0x8c564b),
-                                    Color::rgb(0x17becf), Color::rgb(0xe377c2)};
-  return empowered[static_cast<std::size_t>(series) % 5];
+  static const Color references[] = {Color::rgb(0xd62728), Color::rgb(0x2ca02c), Color::rgb(0xff7f0e),
+                                     Color::rgb(0x7f7f7f)};
+  static const Color beta_series[] = {Color::rgb(0x1f77b4), Color::rgb(0x9467bd), Color::rgb(0x8c564b),
+                                      Color::rgb(0x17becf), Color::rgb(0xe377c2)};
+  if (const int k = reference_index(algorithm); k >= 0) return references[static_cast<std::size_t>(k) % 4];
+  if (uses_beta(algorithm)) return beta_series[static_cast<std::size_t>(series) % 5];
+  return Color::rgb(0x505050);
 }
 
 Marker algorithm_marker(const std::string& algorithm) {
-  if (algorithm == "reps") return Marker::kSquare;
-  if (algorithm == "more") return Marker::kTriangle;
-  if (algorithm == "empowered") return Marker::kCircle;
+  static const Marker references[] = {Marker::kSquare, Marker::kTriangle, Marker::kDiamond};
+  if (const int k = reference_index(algorithm); k >= 0) return references[static_cast<std::size_t>(k) % 3];
+  if (uses_beta(algorithm)) return Marker::kCircle;
   return Marker::kDiamond;
 }
 
 std::string algorithm_name(const std::string& algorithm) {
-  if (algorithm == "reps") return "REPS";
-  if (algorithm == "more") return "MORE";
-  if (algorithm == "empowered") return "Empowered Skills";
-  return algorithm;
+  const AlgorithmEntry* a = algorithm_or_null(algorithm);
+  return a ? a->label : algorithm;
+}
+
+const AlgorithmEntry* beta_algorithm() {
+  for (const AlgorithmEntry& e : algorithm_registry()) {
+    if (e.uses_beta) return &e;
+  }
+  return nullptr;
 }
 
 MeanStd mean_std(const nlohmann::json& s, const char* key, const std::filesystem::path& file, std::size_t index) {
@@ -275,7 +301,7 @@ std::vector<PaperRow> paper_rows(const std::string& task, const std::string& out
       PaperRow r;
       r.label = t.rows[i].label;
       r.algorithm = config.value("algorithm", "");
-      if (r.algorithm == "empowered" && config.contains("beta")) r.beta = config["beta"].get<double>();
+      if (uses_beta(r.algorithm) && config.contains("beta")) r.beta = config["beta"].get<double>();
       r.reward = {p["reward"][0].get<double>(), p["reward"][1].get<double>()};
       r.outcome_entropy = {p["outcome_entropy"][0].get<double>(), p["outcome_entropy"][1].get<double>()};
       rows.push_back(r);
@@ -430,12 +456,18 @@ FigureFile front_figure(const FrontData& data) {
 
   // The legend, in a column of its own: it covers no data.
   std::vector<LegendEntry> legend;
-  bool reps = false, more = false;
-  std::vector<std::string> others;
+  std::vector<std::string> references, others;  // present in the sweep, in registry order
+  for (const AlgorithmEntry& e : algorithm_registry()) {
+    if (e.uses_beta) continue;
+    for (const auto& s : data.settings) {
+      if (s.algorithm == e.name) {
+        references.push_back(e.name);
+        break;
+      }
+    }
+  }
   for (const auto& s : data.settings) {
-    reps = reps || s.algorithm == "reps";
-    more = more || s.algorithm == "more";
-    if (!s.beta && s.algorithm != "reps" && s.algorithm != "more" &&
+    if (!s.beta && !algorithm_or_null(s.algorithm) &&
         std::find(others.begin(), others.end(), s.algorithm) == others.end()) {
       others.push_back(s.algorithm);
     }
@@ -448,21 +480,22 @@ FigureFile front_figure(const FrontData& data) {
     e.line_too = line;
     return e;
   };
-  if (reps) legend.push_back(marker_entry("REPS", "reps", algorithm_color("reps", 0), false, false));
-  if (more) legend.push_back(marker_entry("MORE", "more", algorithm_color("more", 0), false, false));
+  for (const auto& r : references)
+    legend.push_back(marker_entry(algorithm_name(r), r, algorithm_color(r, 0), false, false));
   for (const auto& o : others)
     legend.push_back(marker_entry(algorithm_name(o), o, algorithm_color(o, 0), false, false));
   for (std::size_t k = 0; k < series.size(); ++k) {
-    std::string label = "Empowered Skills";
+    std::string label = beta_algorithm() ? beta_algorithm()->label : std::string("beta");
     if (!series[k].empty()) label += ", " + series[k];
-    legend.push_back(marker_entry(label + " (\u03b2 beside)", "empowered",
-                                  algorithm_color("empowered", static_cast<int>(k)), false, true));
+    const std::string name = beta_algorithm() ? beta_algorithm()->name : std::string();
+    legend.push_back(
+        marker_entry(label + " (\u03b2 beside)", name, algorithm_color(name, static_cast<int>(k)), false, true));
   }
   if (!front.empty())
     legend.push_back({LegendEntry::Kind::kLine, "non-dominated settings", kFrontBand.with_alpha(255)});
   if (!data.paper.empty()) {
-    legend.push_back(
-        marker_entry("paper, " + data.paper_table + " (hollow)", "empowered", Color::rgb(0x707070), true, false));
+    legend.push_back(marker_entry("paper, " + data.paper_table + " (hollow)",
+                                  beta_algorithm() ? beta_algorithm()->name : "", Color::rgb(0x707070), true, false));
   }
   const Rect column{kLeftW + kRightW, kTop + 40, kWidth - kLeftW - kRightW, kHeight - kTop - 40};
   dl.begin_overlay(Rect{0, 0, kWidth, kHeight});
