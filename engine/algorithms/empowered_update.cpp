@@ -63,7 +63,7 @@ Mat EmpoweredUpdate::clamp_to_domain(const Mat& outcomes, const OutcomeSpace& sp
 
 OutcomeGrid EmpoweredUpdate::integration_grid(const Mat& outcomes, const OutcomeSpace& space, const UpdateSettings& s) {
   const int cells = space.dim == 1 ? s.cells_1d : s.cells_2d;
-  if (s.integration_domain == "fixed") return OutcomeGrid::make(space.lo, space.hi, cells);
+  if (s.integration_domain == IntegrationDomain::kFixed) return OutcomeGrid::make(space.lo, space.hi, cells);
   // Adaptive: the RBF bandwidths shrink with the outcome spread, and a grid over the whole
   // domain would stop resolving them (cells of centimetres against features of millimetres).
   Vec lo = outcomes.colwise().minCoeff().transpose();

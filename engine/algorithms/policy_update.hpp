@@ -13,6 +13,16 @@
 
 namespace es {
 
+// Closed choices of the update settings: an enumeration each, with one table of their names (the
+// strings presets, sessions and run directories hold), read by name_of / parse_* below.
+enum class WmlRegularization { kNone, kKlProjection, kContractionBound };
+enum class IntegrationDomain { kFixed, kAdaptive };
+const char* name_of(WmlRegularization r);  // "none", "kl-projection", "contraction-bound"
+const char* name_of(IntegrationDomain d);  // "fixed", "adaptive"
+// Throw InputError naming `key` and listing the valid names.
+WmlRegularization parse_wml_regularization(const std::string& name, const std::string& key = "wml_regularization");
+IntegrationDomain parse_integration_domain(const std::string& name, const std::string& key = "integration_domain");
+
 struct UpdateSettings {
   double epsilon = 1.0;  // KL bound
   // Outcome-entropy trade-off (empowered) in the paper's units, the number a user types. The
@@ -27,7 +37,7 @@ struct UpdateSettings {
   // "none" (the plain Sec. II-E estimate), "kl-projection" (back along the line to the old
   // policy until KL <= epsilon) or "contraction-bound" (no direction shrinks faster than a
   // KL-epsilon update shrinking all alike).
-  std::string wml_regularization = "none";
+  WmlRegularization wml_regularization = WmlRegularization::kNone;
   // Resolution of the search distribution, relative to the task's initial policy q0: every
   // weighted-ML estimate gets variance_floor * Sigma_q0 added to its covariance (when the update
   // is given q0, UpdateInput::initial), a standard deviation of 1e-6 of the initial one by
@@ -41,7 +51,7 @@ struct UpdateSettings {
   int cells_1d = 512;  // midpoint grid, 1-D outcomes
   // "fixed": the outcome space's whole domain box. "adaptive": the bounding box of the current
   // outcomes grown by `domain_margin` of its extent on each side, inside the domain box.
-  std::string integration_domain = "adaptive";
+  IntegrationDomain integration_domain = IntegrationDomain::kAdaptive;
   double domain_margin = 1.0;
   // MORE
   int more_pool = 400;

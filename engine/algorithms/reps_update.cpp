@@ -32,8 +32,8 @@ Gaussian fit_weighted_policy(const UpdateInput& in, const UpdateSettings& settin
   report.wml_kl = fit->policy.kl_to(in.policy);
   report.kl = report.wml_kl;
   report.step = 1.0;
-  if (settings.wml_regularization == "none") return fit->policy;
-  KlProjection projected = settings.wml_regularization == "kl-projection"
+  if (settings.wml_regularization == WmlRegularization::kNone) return fit->policy;
+  KlProjection projected = settings.wml_regularization == WmlRegularization::kKlProjection
                                ? project_onto_kl_bound(fit->policy, in.policy, settings.epsilon)
                                : bound_contraction(fit->policy, in.policy, settings.epsilon);
   report.kl = projected.kl;

@@ -41,12 +41,14 @@ void ExperimentConfig::apply(const nlohmann::json& j, const std::string& context
   if (update.epsilon > kMaxEpsilon)
     r.fail("epsilon", "must be at most " + format_number(kMaxEpsilon) + " (got " + format_number(update.epsilon) + ")");
   update.beta = r.in_range("beta", update.beta, 0, kMaxBeta);
-  update.wml_regularization = r.string("wml_regularization", update.wml_regularization);
+  update.wml_regularization = parse_wml_regularization(
+      r.string("wml_regularization", name_of(update.wml_regularization)), context + ": wml_regularization");
   update.variance_floor = r.in_range("variance_floor", update.variance_floor, 0, 1);
   update.features = r.integer("features", update.features, 1, kMaxFeatures);
   update.cells_2d = r.integer("cells_2d", update.cells_2d, kMinCells2d, kMaxCells2d);
   update.cells_1d = r.integer("cells_1d", update.cells_1d, kMinCells1d, kMaxCells1d);
-  update.integration_domain = r.string("integration_domain", update.integration_domain);
+  update.integration_domain = parse_integration_domain(
+      r.string("integration_domain", name_of(update.integration_domain)), context + ": integration_domain");
   update.domain_margin = r.in_range("domain_margin", update.domain_margin, 0, kMaxDomainMargin);
   update.more_pool = r.integer("more_pool", update.more_pool, 2, kMaxMorePool);
   update.more_gamma = r.number("more_gamma", update.more_gamma);
@@ -128,16 +130,8 @@ void ExperimentConfig::validate() const {
   in("more_h0", update.more_h0, -kMaxMoreH0, kMaxMoreH0);
   in("more_ridge", update.more_ridge, 0, kMaxMoreRidge);
   in("more_model_dim", update.more_model_dim, 0, kMaxMoreParameterDim);
-  if (update.wml_regularization != "none" && update.wml_regularization != "kl-projection" &&
-      update.wml_regularization != "contraction-bound") {
-    bad("wml_regularization must be \"none\", \"kl-projection\" or \"contraction-bound\" (got \"" +
-        update.wml_regularization + "\")");
-  }
   if (!std::isfinite(update.variance_floor) || update.variance_floor < 0 || update.variance_floor >= 1)
     bad("variance_floor must be in [0, 1) (got " + std::to_string(update.variance_floor) + ")");
-  if (update.integration_domain != "fixed" && update.integration_domain != "adaptive") {
-    bad("integration_domain must be \"fixed\" or \"adaptive\" (got \"" + update.integration_domain + "\")");
-  }
   if (!(update.more_gamma > 0 && update.more_gamma <= 1))
     bad("more_gamma must be in (0, 1] (got " + format_number(update.more_gamma) + ")");
   if (update.more_model != "subspace" && update.more_model != "full")
@@ -156,12 +150,12 @@ nlohmann::json ExperimentConfig::to_json() const {
           {"threads", threads},
           {"epsilon", update.epsilon},
           {"beta", update.beta},
-          {"wml_regularization", update.wml_regularization},
+          {"wml_regularization", name_of(update.wml_regularization)},
           {"variance_floor", update.variance_floor},
           {"features", update.features},
           {"cells_2d", update.cells_2d},
           {"cells_1d", update.cells_1d},
-          {"integration_domain", update.integration_domain},
+          {"integration_domain", name_of(update.integration_domain)},
           {"domain_margin", update.domain_margin},
           {"more_pool", update.more_pool},
           {"more_gamma", update.more_gamma},

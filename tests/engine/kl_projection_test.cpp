@@ -112,7 +112,7 @@ TEST(WmlRegularization, RepsRealisesTheKlBoundInThirtyDimensions) {
   s.epsilon = 1.0;
   double kl_plain = 0, kl_projected = 0;
   for (const char* mode : {"none", "kl-projection"}) {
-    s.wml_regularization = mode;
+    s.wml_regularization = parse_wml_regularization(mode);
     RepsUpdate reps;
     Rng r2(1);
     UpdateInput in{pi, theta, R, outcomes, space, r2};

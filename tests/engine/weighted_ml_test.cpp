@@ -247,7 +247,7 @@ TEST(WeightedMlWhitened, ARepairedEstimateIsProjectedOntoTheKlBound) {
   UpdateInput in{q, theta, R, outcomes, space, rng};
   UpdateSettings s;
   s.epsilon = 0.1;
-  s.wml_regularization = "kl-projection";
+  s.wml_regularization = WmlRegularization::kKlProjection;
   UpdateReport report;
   const Gaussian pi = fit_weighted_policy(in, s, w, report);
   EXPECT_FALSE(report.fallback);

@@ -86,7 +86,7 @@ SoakResult soak(const ExperimentConfig& config, const SoakLimits& limits, const 
   SoakResult res;
   res.task = config.task;
   res.algorithm = config.algorithm;
-  res.regularization = config.update.wml_regularization;
+  res.regularization = name_of(config.update.wml_regularization);
   res.epsilon = config.update.epsilon;
   res.beta = config.update.beta;
   res.variance_floor = config.update.variance_floor;
