@@ -357,9 +357,11 @@ nlohmann::json summary_json(const ExperimentResult& r) {
 }
 
 const std::vector<std::string>& curves_columns() {
-  static const std::vector<std::string> columns = {
-      "trial", "iteration", "policy_entropy",      "outcome_entropy", "reward_mean", "reward_std", "kl",
-      "eta",   "ess",       "outcome_entropy_knn", "outcome_area"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c{"trial", "iteration"};
+    for (const MetricField& f : metric_fields()) c.push_back(f.key);
+    return c;
+  }();
   return columns;
 }
 
@@ -370,9 +372,9 @@ std::string curves_csv(const ExperimentResult& r) {
   ss << '\n';
   for (std::size_t t = 0; t < r.trials.size(); ++t) {
     for (const auto& m : r.trials[t].curve) {
-      ss << t << ',' << m.iteration << ',' << m.policy_entropy << ',' << m.outcome_entropy << ',' << m.reward_mean
-         << ',' << m.reward_std << ',' << m.kl << ',' << m.eta << ',' << m.ess << ',' << m.outcome_entropy_knn << ','
-         << m.outcome_area << '\n';
+      ss << t << ',' << m.iteration;
+      for (const MetricField& f : metric_fields()) ss << ',' << m.*(f.member);
+      ss << '\n';
     }
   }
   return ss.str();
@@ -420,15 +422,7 @@ void check_finite(const ExperimentResult& r) {
     const TrialResult& tr = r.trials[t];
     for (const IterationMetrics& m : tr.curve) {
       const std::string where = "trial " + std::to_string(t) + ", iteration " + std::to_string(m.iteration);
-      check(where, "the policy entropy", m.policy_entropy);
-      check(where, "the outcome entropy", m.outcome_entropy);
-      check(where, "the k-NN outcome entropy", m.outcome_entropy_knn);
-      check(where, "the outcome area", m.outcome_area);
-      check(where, "the mean reward", m.reward_mean);
-      check(where, "the reward std", m.reward_std);
-      check(where, "kl", m.kl);
-      check(where, "eta", m.eta);
-      check(where, "ess", m.ess);
+      for (const MetricField& f : metric_fields()) check(where, f.description, m.*(f.member));
     }
     const std::string where = "trial " + std::to_string(t) + ", last iteration";
     check_all(where, "a sample's parameter", tr.theta);

@@ -56,6 +56,28 @@ void Learner::set_rng_state(const std::string& state, int iteration) {
   iteration_ = iteration;
 }
 
+const std::vector<MetricField>& metric_fields() {
+  static const std::vector<MetricField> fields{
+      {"policy_entropy", "the policy entropy", "policy entropy [nats]", &IterationMetrics::policy_entropy},
+      {"outcome_entropy", "the outcome entropy", "outcome entropy [nats]", &IterationMetrics::outcome_entropy},
+      {"reward_mean", "the mean reward", "mean reward [task units]", &IterationMetrics::reward_mean},
+      {"reward_std", "the reward std", "reward std [task units]", &IterationMetrics::reward_std},
+      {"kl", "kl", "KL(new || old) [nats]", &IterationMetrics::kl},
+      {"eta", "eta", "eta [task units]", &IterationMetrics::eta},
+      {"ess", "ess", "effective sample size", &IterationMetrics::ess},
+      {"outcome_entropy_knn", "the k-NN outcome entropy", "k-NN outcome entropy [nats]",
+       &IterationMetrics::outcome_entropy_knn},
+      {"outcome_area", "the outcome area", "outcome area [outcome units^d]", &IterationMetrics::outcome_area}};
+  return fields;
+}
+
+const MetricField& metric_field(const std::string& key) {
+  for (const MetricField& f : metric_fields()) {
+    if (key == f.key) return f;
+  }
+  throw std::out_of_range("no metric '" + key + "'");
+}
+
 Vec bounded_outcome(const Vec& o, const OutcomeSpace& space) {
   if (o.size() != space.dim || !o.allFinite()) {
     // A broken outcome is put at the domain's corner (class 0 of a finite space) so that the update stays finite.

@@ -23,6 +23,19 @@ struct IterationMetrics {
   int invalid_samples = 0;
 };
 
+// The real-valued metrics of an iteration, one entry each: the key files use (curves.csv's column,
+// session files' and snapshots' field), what a message calls it, and an axis label with its unit.
+// Every writer and reader of IterationMetrics walks this table, in curves.csv's column order.
+struct MetricField {
+  const char* key;
+  const char* description;
+  const char* label;
+  double IterationMetrics::*member;
+};
+const std::vector<MetricField>& metric_fields();
+// The field of `key`; throws std::out_of_range for a key that is not a metric.
+const MetricField& metric_field(const std::string& key);
+
 struct IterationResult {
   IterationMetrics metrics;
   Gaussian policy_before, policy_after;

@@ -227,42 +227,32 @@ double metric_from_json(const nlohmann::json& j, const std::string& what) {
   throw InputError(what + " must be a number (or \"-inf\", \"inf\", \"nan\")");
 }
 
-constexpr const char* kMetricKeys[] = {"iteration",
-                                       "policy_entropy",
-                                       "outcome_entropy",
-                                       "outcome_entropy_knn",
-                                       "outcome_area",
-                                       "reward_mean",
-                                       "reward_std",
-                                       "kl",
-                                       "eta",
-                                       "ess",
-                                       "invalid_samples"};
+// A history entry: "iteration", every metric of metric_fields(), "invalid_samples".
+bool is_metric_key(const std::string& key) {
+  if (key == "iteration" || key == "invalid_samples") return true;
+  for (const MetricField& f : metric_fields()) {
+    if (key == f.key) return true;
+  }
+  return false;
+}
 
 nlohmann::json metrics_to_json(const IterationMetrics& m) {
-  return {{"iteration", m.iteration},
-          {"policy_entropy", metric_json(m.policy_entropy)},
-          {"outcome_entropy", metric_json(m.outcome_entropy)},
-          {"outcome_entropy_knn", metric_json(m.outcome_entropy_knn)},
-          {"outcome_area", metric_json(m.outcome_area)},
-          {"reward_mean", metric_json(m.reward_mean)},
-          {"reward_std", metric_json(m.reward_std)},
-          {"kl", metric_json(m.kl)},
-          {"eta", metric_json(m.eta)},
-          {"ess", metric_json(m.ess)},
-          {"invalid_samples", m.invalid_samples}};
+  nlohmann::json j = {{"iteration", m.iteration}, {"invalid_samples", m.invalid_samples}};
+  for (const MetricField& f : metric_fields()) j[f.key] = metric_json(m.*(f.member));
+  return j;
 }
 
 IterationMetrics metrics_from_json(const nlohmann::json& j, int index, const std::string& context) {
   const std::string what = context + ": history[" + std::to_string(index) + "]";
   if (!j.is_object()) throw InputError(what + " must be a JSON object");
   for (const auto& [key, value] : j.items()) {
-    if (std::find(std::begin(kMetricKeys), std::end(kMetricKeys), key) == std::end(kMetricKeys)) {
-      throw InputError(what + ": '" + key + "' is not a metric");
-    }
+    if (!is_metric_key(key)) throw InputError(what + ": '" + key + "' is not a metric");
   }
-  for (const char* key : kMetricKeys) {
+  for (const char* key : {"iteration", "invalid_samples"}) {
     if (!j.contains(key)) throw InputError(what + " has no '" + key + "'");
+  }
+  for (const MetricField& f : metric_fields()) {
+    if (!j.contains(f.key)) throw InputError(what + " has no '" + f.key + "'");
   }
   OptionReader r(j, what);
   IterationMetrics m;
@@ -271,16 +261,9 @@ IterationMetrics metrics_from_json(const nlohmann::json& j, int index, const std
     throw InputError(what + ": 'iteration' is " + std::to_string(m.iteration) + ", expected " + std::to_string(index));
   }
   m.invalid_samples = r.integer("invalid_samples", 0, 0, limits::kMaxSamples);
-  auto metric = [&](const char* key) { return metric_from_json(j.at(key), what + ": '" + key + "'"); };
-  m.policy_entropy = metric("policy_entropy");
-  m.outcome_entropy = metric("outcome_entropy");
-  m.outcome_entropy_knn = metric("outcome_entropy_knn");
-  m.outcome_area = metric("outcome_area");
-  m.reward_mean = metric("reward_mean");
-  m.reward_std = metric("reward_std");
-  m.kl = metric("kl");
-  m.eta = metric("eta");
-  m.ess = metric("ess");
+  for (const MetricField& f : metric_fields()) {
+    m.*(f.member) = metric_from_json(j.at(f.key), what + ": '" + f.key + "'");
+  }
   return m;
 }
 

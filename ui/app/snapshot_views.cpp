@@ -68,25 +68,18 @@ ui::OutcomeViewData outcome_data(const Snapshot& s) {
 }
 
 ui::CurvesData curves_data(const std::vector<std::shared_ptr<const Snapshot>>& learners) {
-  struct Column {
-    const char* column;
-    const char* label;
-    double IterationMetrics::*field;
-  };
-  static const Column kColumns[] = {{"reward_mean", "mean reward [task units]", &IterationMetrics::reward_mean},
-                                    {"policy_entropy", "policy entropy [nats]", &IterationMetrics::policy_entropy},
-                                    {"outcome_entropy", "outcome entropy [nats]", &IterationMetrics::outcome_entropy}};
   ui::CurvesData data;
-  for (const Column& c : kColumns) {
+  for (const char* key : {"reward_mean", "policy_entropy", "outcome_entropy"}) {
+    const MetricField& c = metric_field(key);
     ui::CurvesData::Metric m;
-    m.column = c.column;
+    m.column = c.key;
     m.label = c.label;
     for (const auto& s : learners) {
       ui::CurveSeries series;
       series.label = LearnerSet::label(s->config);
       for (const IterationMetrics& it : s->history) {
         series.iteration.push_back(it.iteration);
-        series.mean.push_back(it.*(c.field));
+        series.mean.push_back(it.*(c.member));
         series.std.push_back(0.0);
       }
       m.runs.push_back(std::move(series));
