@@ -157,6 +157,7 @@ RunSummary run_shard(const SweepDirectory& dir, const SweepPlan& plan, const Run
 
   const auto work = [&](std::size_t w) {
     for (;;) {
+      if (options.stop && options.stop->load()) return;
       const std::size_t i = next++;
       if (i >= todo.size()) return;
       const SweepPoint& point = *todo[i];

@@ -2,6 +2,7 @@
 // Runs one shard of a plan: the points with id % N == K that are not finished yet, each written
 // to DIR/points/<hash>/ as soon as it is done (sweep_directory.hpp), so that any shard can be run
 // again after a crash or a pre-emption and only does what is missing.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -37,6 +38,10 @@ struct RunOptions {
   // that `sweep status` shows the point missing at once. For the command line, not for tests.
   bool remove_locks_on_signal = false;
   std::ostream* progress = nullptr;  // one line per point started and finished, with an ETA
+  // Checked before each point starts: once set, no new point starts and run_shard returns when the
+  // points already running are written (the app's Cancel). The points not started stay missing,
+  // so a later run of the shard does them.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunSummary {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -115,6 +116,39 @@ TEST(SweepRun, ShardsGiveTheUnshardedRunsPointsAndMergeByteForByte) {
   // Nothing of the runs is left behind but the points.
   EXPECT_EQ(entries(whole.points_dir()), 6u);
   EXPECT_EQ(entries(whole.locks_dir()), 0u);
+}
+
+TEST(SweepRun, AStopFlagStartsNoNewPointAndTheRerunDoesTheRest) {
+  TempDir tmp("sweep-stop");
+  const SweepDirectory dir(tmp.path());
+  const SweepPlan plan = plan_into(dir);
+  std::atomic<bool> stop{true};
+  RunOptions o = shard_options(0, 1);
+  o.stop = &stop;
+  const RunSummary none = run_shard(dir, plan, o);  // set before the first point: none starts
+  EXPECT_EQ(none.ran, 0u);
+  EXPECT_TRUE(dir.finished().empty());
+  // Set while the first point runs (from the progress stream, as a Cancel mid-point): it is
+  // finished and written, and no other starts.
+  struct StopOnRunning : std::stringbuf {
+    std::atomic<bool>* flag;
+    explicit StopOnRunning(std::atomic<bool>* f) : flag(f) {}
+    int sync() override {
+      if (str().find("running id") != std::string::npos) flag->store(true);
+      return 0;
+    }
+  };
+  stop = false;
+  StopOnRunning buf(&stop);
+  std::ostream progress(&buf);
+  o.progress = &progress;
+  const RunSummary one = run_shard(dir, plan, o);
+  EXPECT_EQ(one.ran, 1u);
+  EXPECT_EQ(dir.finished().size(), 1u);
+  EXPECT_EQ(entries(dir.locks_dir()), 0u);
+  const RunSummary rest = run_shard(dir, plan, shard_options(0, 1));
+  EXPECT_EQ(rest.skipped, 1u);
+  EXPECT_EQ(rest.ran, 5u);
 }
 
 TEST(SweepRun, ARerunDoesOnlyWhatIsMissing) {
