@@ -177,12 +177,11 @@ class LabelPlacer {
   std::vector<Rect> taken_;
 };
 
-void draw_panel(DrawList& dl, const Font& font, const Rect& panel, const std::vector<Item>& items,
-                const std::vector<const FrontSetting*>& front, bool log_x, const AxesLabels& labels) {
-  PlotStyle style;
-  style.margin_left = 92;
-  style.margin_top = 40;
-  style.margin_right = 24;
+// Returns where each item's marker is (pixels, items' order).
+std::vector<Eigen::Vector2f> draw_panel(DrawList& dl, const Font& font, const Rect& panel,
+                                        const std::vector<Item>& items, const std::vector<const FrontSetting*>& front,
+                                        bool log_x, const AxesLabels& labels, const PlotStyle& style,
+                                        const FrontSetting* ring = nullptr) {
   const auto tx = [&](double x) { return log_x ? std::log10(std::max(x, 1e-300)) : x; };
   Box box;
   for (const auto& it : items) {
@@ -272,8 +271,74 @@ void draw_panel(DrawList& dl, const Font& font, const Rect& panel, const std::ve
     const Eigen::Vector2f at = placer.place(px(it.x, it.y), ext);
     font.draw(dl, at, text, {.size = size, .color = it.paper ? Color::rgb(0x707070) : colors::kText});
   }
+  std::vector<Eigen::Vector2f> at;
+  for (const auto& it : items) at.push_back(px(it.x, it.y));
+  if (ring) {
+    dl.begin_overlay(a);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].setting == ring) dl.circle_outline(at[i], 11.0f, colors::kBlack, 2.0f);
+    }
+  }
   draw_axes(dl, font, cam, labels, style);
+  return at;
 }
+
+PlotStyle figure_style() {
+  PlotStyle style;
+  style.margin_left = 92;
+  style.margin_top = 40;
+  style.margin_right = 24;
+  return style;
+}
+
+// The settings' markers and the paper's rows, on both panels, and the front in entropy order.
+struct PanelItems {
+  std::vector<Item> entropy, area;
+  std::vector<const FrontSetting*> front;
+  std::vector<std::string> series;  // Empowered curves, one colour each
+};
+
+PanelItems panel_items(const FrontData& data) {
+  PanelItems p;
+  for (const auto& s : data.settings) {
+    if (s.beta && std::find(p.series.begin(), p.series.end(), s.series) == p.series.end()) p.series.push_back(s.series);
+  }
+  const auto series_index = [&](const std::string& name) {
+    return static_cast<int>(std::find(p.series.begin(), p.series.end(), name) - p.series.begin());
+  };
+  for (const auto& s : data.settings) {
+    Item it;
+    it.setting = &s;
+    it.color = algorithm_color(s.algorithm, s.beta ? series_index(s.series) : 0);
+    it.marker = algorithm_marker(s.algorithm);
+    it.y = s.reward.mean, it.y_lo = s.reward.mean - s.reward.std, it.y_hi = s.reward.mean + s.reward.std;
+    Item e = it, a = it;
+    e.x = s.outcome_entropy.mean, e.x_lo = e.x - s.outcome_entropy.std, e.x_hi = e.x + s.outcome_entropy.std;
+    a.x = s.outcome_area.mean, a.x_lo = a.x - s.outcome_area.std, a.x_hi = a.x + s.outcome_area.std;
+    p.entropy.push_back(e);
+    if (a.x > 0) p.area.push_back(a);
+    if (s.non_dominated) p.front.push_back(&s);
+  }
+  std::stable_sort(p.front.begin(), p.front.end(), [](const FrontSetting* a, const FrontSetting* b) {
+    return a->outcome_entropy.mean < b->outcome_entropy.mean;
+  });
+  for (const auto& r : data.paper) {
+    // Only the paper's rows of algorithms the sweep ran (the legend names no other).
+    if (std::none_of(data.settings.begin(), data.settings.end(),
+                     [&](const FrontSetting& s) { return s.algorithm == r.algorithm; })) {
+      continue;
+    }
+    Item it;
+    it.paper = &r;
+    it.color = algorithm_color(r.algorithm, 0);
+    it.marker = algorithm_marker(r.algorithm);
+    it.x = r.outcome_entropy.mean, it.y = r.reward.mean;
+    p.entropy.push_back(it);
+  }
+  return p;
+}
+
+const char* kRewardLabel = "final reward [task units]";
 
 }  // namespace
 
@@ -333,6 +398,17 @@ FrontData load_front(const std::filesystem::path& dir) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError("'" + file.string() + "' is not valid JSON: " + e.what());
   }
+  FrontData d = front_data(plan, j, file.string());
+  if (d.settings.empty()) {
+    throw InputError("'" + file.string() + "' has no finished setting (" + std::to_string(d.done) + " of " +
+                     std::to_string(d.points) + " points done): run `empowered sweep run " + dir.string() +
+                     "`, then `sweep merge`");
+  }
+  return d;
+}
+
+FrontData front_data(const SweepPlan& plan, const nlohmann::json& j, const std::string& file_name) {
+  const std::filesystem::path file(file_name);
   if (!j.is_object() || j.value("format", "") != "empowered-sweep-front" || !j.contains("settings") ||
       !j["settings"].is_array()) {
     throw InputError("'" + file.string() + "' is not a sweep front (format \"empowered-sweep-front\" with settings)");
@@ -375,12 +451,11 @@ FrontData load_front(const std::filesystem::path& dir) {
     f.non_dominated = s.value("non_dominated", false);
     f.seeds = s.value("seeds", 0);
     f.seeds_done = s.value("seeds_done", 0);
+    for (const auto& x : s["ids"]) {
+      if (x.is_number_unsigned() && x.get<std::uint64_t>() < plan.points.size())
+        f.ids.push_back(x.get<std::uint64_t>());
+    }
     d.settings.push_back(std::move(f));
-  }
-  if (d.settings.empty()) {
-    throw InputError("'" + file.string() + "' has no finished setting (" + std::to_string(d.done) + " of " +
-                     std::to_string(d.points) + " points done): run `empowered sweep run " + dir.string() +
-                     "`, then `sweep merge`");
   }
   d.task = task;
   d.outcome = outcome;
@@ -407,52 +482,17 @@ FigureFile front_figure(const FrontData& data) {
   std::string title = data.title.empty() ? "Sweep: reward against outcome diversity" : data.title;
   font.draw(dl, {kWidth * 0.5f, 10}, title, {.size = 22, .align_x = 0.5f});
 
-  std::vector<std::string> series;  // Empowered curves, one colour each
-  for (const auto& s : data.settings) {
-    if (s.beta && std::find(series.begin(), series.end(), s.series) == series.end()) series.push_back(s.series);
-  }
-  const auto series_index = [&](const std::string& name) {
-    return static_cast<int>(std::find(series.begin(), series.end(), name) - series.begin());
-  };
-  std::vector<Item> entropy_items, area_items;
-  std::vector<const FrontSetting*> front;
-  for (const auto& s : data.settings) {
-    Item it;
-    it.setting = &s;
-    it.color = algorithm_color(s.algorithm, s.beta ? series_index(s.series) : 0);
-    it.marker = algorithm_marker(s.algorithm);
-    it.y = s.reward.mean, it.y_lo = s.reward.mean - s.reward.std, it.y_hi = s.reward.mean + s.reward.std;
-    Item e = it, a = it;
-    e.x = s.outcome_entropy.mean, e.x_lo = e.x - s.outcome_entropy.std, e.x_hi = e.x + s.outcome_entropy.std;
-    a.x = s.outcome_area.mean, a.x_lo = a.x - s.outcome_area.std, a.x_hi = a.x + s.outcome_area.std;
-    entropy_items.push_back(e);
-    if (a.x > 0) area_items.push_back(a);
-    if (s.non_dominated) front.push_back(&s);
-  }
-  std::stable_sort(front.begin(), front.end(), [](const FrontSetting* p, const FrontSetting* q) {
-    return p->outcome_entropy.mean < q->outcome_entropy.mean;
-  });
-  for (const auto& p : data.paper) {
-    // Only the paper's rows of algorithms the sweep ran (the legend names no other).
-    if (std::none_of(data.settings.begin(), data.settings.end(),
-                     [&](const FrontSetting& s) { return s.algorithm == p.algorithm; })) {
-      continue;
-    }
-    Item it;
-    it.paper = &p;
-    it.color = algorithm_color(p.algorithm, 0);
-    it.marker = algorithm_marker(p.algorithm);
-    it.x = p.outcome_entropy.mean, it.y = p.reward.mean;
-    entropy_items.push_back(it);
-  }
-  const std::string reward_label = "final reward [task units]";
-  draw_panel(dl, font, Rect{0, kTop, kLeftW, kHeight - kTop}, entropy_items, front, false,
-             {"outcome entropy [nats]", reward_label, "Reward against outcome entropy"});
+  const PanelItems items = panel_items(data);
+  const std::vector<std::string>& series = items.series;
+  const std::vector<const FrontSetting*>& front = items.front;
+  const std::string reward_label = kRewardLabel;
+  draw_panel(dl, font, Rect{0, kTop, kLeftW, kHeight - kTop}, items.entropy, front, false,
+             {"outcome entropy [nats]", reward_label, "Reward against outcome entropy"}, figure_style());
   const std::string area_label =
       "outcome area" + (data.area_unit.empty() ? std::string() : " [" + data.area_unit + "]") + ", log scale";
   AxesLabels area_axes{area_label, reward_label, "Reward against outcome area"};
   area_axes.x_log10 = true;
-  draw_panel(dl, font, Rect{kLeftW, kTop, kRightW, kHeight - kTop}, area_items, front, true, area_axes);
+  draw_panel(dl, font, Rect{kLeftW, kTop, kRightW, kHeight - kTop}, items.area, front, true, area_axes, figure_style());
 
   // The legend, in a column of its own: it covers no data.
   std::vector<LegendEntry> legend;
@@ -520,6 +560,25 @@ FigureFile front_figure(const FrontData& data) {
     y += 20;
   }
   return f;
+}
+
+std::vector<Eigen::Vector2f> draw_front_panel(DrawList& dl, const FrontData& data, const Rect& panel, int ring) {
+  const PanelItems items = panel_items(data);
+  PlotStyle style;
+  style.margin_left = 78;
+  style.margin_top = 26;
+  style.margin_right = 14;
+  const FrontSetting* r = ring >= 0 && ring < static_cast<int>(data.settings.size())
+                              ? &data.settings[static_cast<std::size_t>(ring)]
+                              : nullptr;
+  const auto at = draw_panel(dl, default_font(), panel, items.entropy, items.front, false,
+                             {"outcome entropy [nats]", kRewardLabel, ""}, style, r);
+  std::vector<Eigen::Vector2f> markers(data.settings.size(), Eigen::Vector2f::Zero());
+  for (std::size_t i = 0; i < items.entropy.size(); ++i) {
+    if (items.entropy[i].setting)
+      markers[static_cast<std::size_t>(items.entropy[i].setting - data.settings.data())] = at[i];
+  }
+  return markers;
 }
 
 }  // namespace es::ui
