@@ -103,7 +103,7 @@ void HeadlessApp::settle() {
   int idle = 0;
   for (int i = 0; i < 2000 && idle < 8; ++i) {
     frame();
-    idle = state().outcomes_job.busy() ? 0 : idle + 1;
+    idle = state().outcomes_job.busy() || state().tradeoff_job.busy() ? 0 : idle + 1;
     if (idle == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }

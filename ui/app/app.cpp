@@ -10,6 +10,7 @@
 #include "ui/app/samples_panel.hpp"
 #include "ui/app/scene_panel.hpp"
 #include "ui/app/skills_panel.hpp"
+#include "ui/app/tradeoff_panel.hpp"
 #include "ui/draw/font_data.hpp"
 
 namespace es::app {
@@ -85,6 +86,7 @@ void App::frame() {
   }
   poll_saves(st);
   update_skills(st, *st.frame_snapshot);
+  update_tradeoff(st);
   const ImGuiIO& io = ImGui::GetIO();
   st.time += io.DeltaTime;
   st.data_redraw_done = false;

@@ -18,6 +18,7 @@
 #include "ui/app/rank_state.hpp"
 #include "ui/app/reacher_editor.hpp"
 #include "ui/app/skills_state.hpp"
+#include "ui/app/tradeoff_state.hpp"
 #include "ui/app/view_canvas.hpp"
 #include "ui/draw/camera.hpp"
 #include "ui/draw/debug_draw.hpp"
@@ -78,6 +79,16 @@ struct AppState {
   bool show_skills_tab = false;  // bring the Samples panel's Skills tab forward next frame
   int pick_refine = 0;           // rollouts of the refining search (0: the estimate only)
   int rally_chooser = 2, rally_opponent = 0, rally_count = 200;
+
+  // Sweeps: the Plots panel's Trade-off tab (tradeoff_panel.hpp)
+  TradeoffState tradeoff;
+  SweepRequest sweep_request;
+  std::string sweep_open_path;
+  ViewCanvas tradeoff_canvas{1};
+  AsyncDrawList tradeoff_job;                                      // after its canvas: joined before it goes
+  std::shared_ptr<std::vector<Eigen::Vector2f>> tradeoff_markers;  // the picture in flight's
+  std::string tradeoff_tooltip;    // this frame's, for tests ("" when no point is under the mouse)
+  bool show_tradeoff_tab = false;  // bring the Plots panel's Trade-off tab forward next frame
 
   // Feedback
   RankState rank;

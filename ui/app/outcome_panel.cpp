@@ -7,6 +7,7 @@
 
 #include "ui/app/skills_panel.hpp"
 #include "ui/app/snapshot_views.hpp"
+#include "ui/app/tradeoff_panel.hpp"
 #include "ui/draw/plot.hpp"
 #include "ui/views/outcome_view.hpp"
 
@@ -91,6 +92,26 @@ void draw_outcome_panel(AppState& st) {
 
   ui::OutcomeViewData d = outcome_data(s);
   const bool two_d = !d.finite && d.points.cols() == 2;
+  // A sweep point's final samples (the Trade-off tab), beside the live learner's when they are of
+  // the same task and outcome space.
+  const auto& sweep_point = st.tradeoff.loaded();
+  const bool show_sweep_point = sweep_point && two_d && sweep_point->task == s.config.task &&
+                                sweep_point->outcome_space == s.outcome && sweep_point->outcomes.cols() == 2;
+  if (sweep_point) {
+    const ui::Color c = tradeoff_color();
+    ImGui::ColorButton("##sweep_point_colour", ImVec4(c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, 1.0f),
+                       ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+    ImGui::SameLine();
+    if (show_sweep_point) {
+      ImGui::Text("sweep: %s (%d samples)", sweep_point->label.c_str(), static_cast<int>(sweep_point->outcomes.rows()));
+    } else {
+      ImGui::TextDisabled("sweep: %s is of %s, %s: not shown", sweep_point->label.c_str(), sweep_point->task.c_str(),
+                          sweep_point->outcome_space.c_str());
+    }
+    st.remember("sweep_point_legend");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear##sweep_point")) st.tradeoff.clear_loaded();
+  }
   const auto& fb = s.feedback;
   const bool utility = st.settings.heatmap == HeatmapMode::kUtility && two_d && fb && !fb->events().empty() &&
                        fb->space_name() == s.outcome;
@@ -114,6 +135,8 @@ void draw_outcome_panel(AppState& st) {
                                  .add(pick.shown)
                                  .add(pick.requested)
                                  .add(pick.achieved)
+                                 .add(show_sweep_point ? sweep_point->dir.string().size() : 0)
+                                 .add(show_sweep_point ? static_cast<const void*>(&*sweep_point) : nullptr)
                                  .value();
   // A click picks the skill of the collected library expected to land there (outcomes as the
   // view shows them: its camera maps pixels back to outcome coordinates).
@@ -132,6 +155,7 @@ void draw_outcome_panel(AppState& st) {
         others.push_back({o->last->outcomes, st.learners.color(k)});
       }
     }
+    if (show_sweep_point) others.push_back({sweep_point->outcomes, tradeoff_color()});
     st.outcomes_job.start(
         [d = std::move(d), fb, utility, others = std::move(others), panel, pick] {
           const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);

@@ -6,12 +6,14 @@
 #include <chrono>
 
 #include "ui/app/snapshot_views.hpp"
+#include "ui/app/tradeoff_panel.hpp"
 #include "ui/views/curves_view.hpp"
 
 namespace es::app {
 
-void draw_plots_panel(AppState& st) {
-  ImGui::Begin("Plots");
+namespace {
+
+void curves_tab(AppState& st) {
   std::vector<std::shared_ptr<const Snapshot>> snaps;
   Key key;
   for (int k = 0; k < st.learners.size(); ++k) {
@@ -31,6 +33,30 @@ void draw_plots_panel(AppState& st) {
     st.data_redraw_done |= st.curves.last_redraw_was_data();
   }
   st.curves.image();
+}
+
+}  // namespace
+
+// The sweep's front is a tab here rather than a window of its own: ImGui 1.86 has no docking, so a
+// sixth always-open window would take space from the five of the default layout, and the Plots
+// panel is the widest of the lower row, wide enough for the controls beside the front. Both tabs
+// are plots of learning results: the curves of the live learners, and the trade-off over a sweep.
+void draw_plots_panel(AppState& st) {
+  ImGui::Begin("Plots");
+  if (ImGui::BeginTabBar("plots_tabs")) {
+    if (ImGui::BeginTabItem("Curves")) {
+      curves_tab(st);
+      ImGui::EndTabItem();
+    }
+    const bool tradeoff_open =
+        ImGui::BeginTabItem("Trade-off", nullptr, st.show_tradeoff_tab ? ImGuiTabItemFlags_SetSelected : 0);
+    st.show_tradeoff_tab = false;
+    if (tradeoff_open) {
+      draw_tradeoff_section(st, *st.frame_snapshot);
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
   ImGui::End();
 }
 
