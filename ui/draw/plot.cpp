@@ -15,7 +15,7 @@ Rect plot_area(const Rect& p, const PlotStyle& s) {
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   std::vector<double> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
-  const double raw = (hi - lo) / std::max(1, target);
+  const double raw = (hi - lo) / std::max(2, target);  // at least two: every axis has a scale
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double r = raw / mag;
   const double step = (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * mag;

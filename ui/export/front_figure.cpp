@@ -278,6 +278,7 @@ std::vector<Eigen::Vector2f> draw_panel(DrawList& dl, const Font& font, const Re
     for (std::size_t i = 0; i < items.size(); ++i) {
       if (items[i].setting == ring) dl.circle_outline(at[i], 11.0f, colors::kBlack, 2.0f);
     }
+    dl.begin_overlay(panel);
   }
   draw_axes(dl, font, cam, labels, style);
   return at;
@@ -562,17 +563,21 @@ FigureFile front_figure(const FrontData& data) {
   return f;
 }
 
-std::vector<Eigen::Vector2f> draw_front_panel(DrawList& dl, const FrontData& data, const Rect& panel, int ring) {
-  const PanelItems items = panel_items(data);
+std::vector<Eigen::Vector2f> draw_front_panel(DrawList& dl, const FrontData& data, const Rect& panel, int ring,
+                                              bool paper) {
+  PanelItems items = panel_items(data);
+  if (!paper) std::erase_if(items.entropy, [](const Item& it) { return it.paper != nullptr; });
   PlotStyle style;
-  style.margin_left = 78;
-  style.margin_top = 26;
+  style.margin_left = 86;
+  style.margin_top = 16;
+  style.label_text = 14;
+  style.tick_text = 12;
   style.margin_right = 14;
   const FrontSetting* r = ring >= 0 && ring < static_cast<int>(data.settings.size())
                               ? &data.settings[static_cast<std::size_t>(ring)]
                               : nullptr;
   const auto at = draw_panel(dl, default_font(), panel, items.entropy, items.front, false,
-                             {"outcome entropy [nats]", kRewardLabel, ""}, style, r);
+                             {"outcome entropy [nats]", "final reward", ""}, style, r);
   std::vector<Eigen::Vector2f> markers(data.settings.size(), Eigen::Vector2f::Zero());
   for (std::size_t i = 0; i < items.entropy.size(); ++i) {
     if (items.entropy[i].setting)

@@ -63,8 +63,10 @@ std::vector<PaperRow> paper_rows(const std::string& task, const std::string& out
 FigureFile front_figure(const FrontData& data);
 // fig_front's left panel alone (reward against outcome entropy: the same markers, error bars,
 // front band and beta labels) drawn into `panel`, for the app's Trade-off panel; `ring` circles
-// one setting (-1: none). Returns each setting's marker position in pixels (settings' order).
-std::vector<Eigen::Vector2f> draw_front_panel(DrawList& dl, const FrontData& data, const Rect& panel, int ring = -1);
+// one setting (-1: none); `paper`: the paper's rows too. Returns each setting's marker position in
+// pixels (settings' order).
+std::vector<Eigen::Vector2f> draw_front_panel(DrawList& dl, const FrontData& data, const Rect& panel, int ring = -1,
+                                              bool paper = false);
 // "10", "31.6", "3162", "1e4", "3.16e4".
 std::string beta_text(double beta);
 
