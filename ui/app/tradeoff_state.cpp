@@ -145,10 +145,12 @@ std::string TradeoffState::poll(double dt, std::string* note) {
   try {
     if (ready(merge_job_)) {
       Merged m = merge_job_.get();
-      front_ = std::move(m.front);
-      hashes_ = std::move(m.hashes);
-      finished_ = std::move(m.finished);
-      ++generation_;
+      if (dir_ && m.dir == *dir_) {
+        front_ = std::move(m.front);
+        hashes_ = std::move(m.hashes);
+        finished_ = std::move(m.finished);
+        ++generation_;
+      }
     }
   } catch (const std::exception& e) {
     error = std::string("reading the sweep failed: ") + e.what();
@@ -169,6 +171,7 @@ std::string TradeoffState::poll(double dt, std::string* note) {
       const SweepPlan plan = dir.load_plan();
       const SweepMerge merged = merge_sweep(dir, plan);
       Merged m;
+      m.dir = path;
       m.front = ui::front_data(plan, merged.front, (path / "front.json").string());
       const auto finished = dir.finished();
       for (const auto& p : plan.points) {

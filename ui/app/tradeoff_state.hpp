@@ -89,6 +89,7 @@ class TradeoffState {
 
  private:
   struct Merged {
+    std::filesystem::path dir;  // a merge of a directory since replaced by open() is dropped
     ui::FrontData front;
     std::vector<std::string> hashes;  // by plan id
     std::vector<bool> finished;       // by plan id, when merged
