@@ -9,6 +9,7 @@
 
 #include "ui/app/skills_panel.hpp"
 #include "ui/app/snapshot_views.hpp"
+#include "ui/app/tradeoff_panel.hpp"
 #include "ui/views/reacher_view.hpp"
 #include "ui/views/table_tennis_view.hpp"
 #include "ui/views/table_top_view.hpp"
@@ -198,6 +199,13 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   Key key;
   key.add(w).add(h).add(d.overlay_final).add(d.animated).add(d.step).add(st.editor.selected());
   key.add(st.editor.target()).add(picked_trace);
+  // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane
+  // (the reacher's joint positions, in metres): purple dots, as in the Outcomes view.
+  const auto& sweep_point = st.tradeoff.loaded();
+  const bool sweep_in_plane = sweep_point && sweep_point->task == s.config.task &&
+                              sweep_point->outcome_space == s.outcome && s.space.dim == 2 && s.space.unit == "m" &&
+                              sweep_point->outcomes.cols() == 2;
+  key.add(sweep_in_plane ? static_cast<const void*>(&*sweep_point) : nullptr);
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   const std::uint64_t data = Key().add(&s).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
@@ -208,6 +216,14 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
     if (pick_in_plane(st, s)) {
       dl.begin_layer(cam.transform(), cam.viewport);
       draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
+    }
+    if (sweep_in_plane) {
+      dl.begin_layer(cam.transform(), cam.viewport);
+      const Mat& o = sweep_point->outcomes;
+      for (Eigen::Index i = 0; i < o.rows(); ++i) {
+        dl.point(Eigen::Vector2f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1))), tradeoff_color(), 6.0f,
+                 ui::colors::kWhite);
+      }
     }
     st.scene.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
     st.scene.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
