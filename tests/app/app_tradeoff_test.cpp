@@ -10,6 +10,7 @@
 #include "engine/sweep/sweep_runner.hpp"
 #include "tests/app/headless_app.hpp"
 #include "tests/ui/golden.hpp"
+#include "ui/app/tradeoff_panel.hpp"
 
 namespace es::app::testing {
 namespace {
@@ -33,14 +34,15 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 // Three points (REPS, Empowered at beta 100 and 1000; one seed), 2 iterations of 12 samples.
-fs::path tiny_sweep() {
-  const fs::path root = fresh_dir("tradeoff_sweep");
-  const SweepPreset preset = SweepPreset::parse(nlohmann::ordered_json::parse(R"({
+fs::path tiny_sweep(const std::string& task = "reacher") {
+  const fs::path root = fresh_dir("tradeoff_sweep_" + task);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(R"({
     "title": "tiny",
     "base": {"task": "reacher", "iterations": 2, "samples": 12, "trials": 1, "epsilon": 0.5, "seed": 7},
     "axes": {"algorithm": ["reps", "empowered"], "beta": [100, 1000], "seeds": 1}
-  })"),
-                                                "tiny.json");
+  })");
+  j["base"]["task"] = task;
+  const SweepPreset preset = SweepPreset::parse(j, "tiny.json");
   const SweepPlan plan = make_plan(preset);
   const SweepDirectory dir(root);
   write_file_atomically(dir.plan_file(), plan.to_text());
@@ -113,6 +115,46 @@ TEST(AppTradeoff, OpensASweepHoversAPointAndLoadsItsSamples) {
 
   h.click(h.at("tradeoff_clear"));
   EXPECT_FALSE(t.loaded().has_value());
+}
+
+// Table tennis: a loaded point's landing points are drawn on the table (3-D and top view).
+TEST(AppTradeoff, ATableTennisPointLoadsItsLandingPoints) {
+  const fs::path sweep = tiny_sweep("table-tennis");
+  HeadlessApp h(test_options("table-tennis", 12));
+  h.state().learners.step();
+  ASSERT_TRUE(h.state().learners.active().wait_for_iteration(1, std::chrono::seconds(60)));
+  h.state().show_tradeoff_tab = true;
+  h.frame(2);
+  h.state().sweep_open_path = sweep.string();
+  h.click(h.at("tradeoff_open"));
+  TradeoffState& t = h.state().tradeoff;
+  ASSERT_TRUE(frames_until(h, [&] { return t.front() && t.markers.size() == 3; }));
+  h.click(marker_at(h, 2));
+  ASSERT_TRUE(frames_until(h, [&] { return t.loaded().has_value(); }));
+  EXPECT_EQ(t.loaded()->outcome_space, "landing-position");
+  EXPECT_EQ(t.loaded()->outcomes.cols(), 2);
+  // The scene draws them: pixels of the sweep's purple inside the scene, in both cameras, and none
+  // once cleared.
+  const auto purple_in_scene = [&] {
+    h.frame(4);
+    h.settle();
+    const ui::Image img = h.screenshot();
+    const WidgetRect r = h.state().widgets.at("scene");
+    const ui::Color c = tradeoff_color();
+    int n = 0;
+    for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); ++y) {
+      for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        n += std::abs(p[0] - c.r) < 12 && std::abs(p[1] - c.g) < 12 && std::abs(p[2] - c.b) < 12;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(purple_in_scene(), 20);
+  h.state().settings.tt_camera = TableTennisCamera::kTop;
+  EXPECT_GT(purple_in_scene(), 20);
+  t.clear_loaded();
+  EXPECT_LT(purple_in_scene(), 5);
 }
 
 TEST(AppTradeoff, ABackgroundSweepRunsToTheEndAndACancelledOneResumes) {

@@ -272,6 +272,12 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   Key key;
   key.add(w).add(h).add(d.show_paths).add(d.animated).add(top).add(rally).add(picked_trace).add(st.skills.revealed());
   key.add(st.skills.rally() ? &*st.skills.rally() : nullptr);
+  // A sweep point's final landing points (the Trade-off tab), purple as in the Outcomes view.
+  const auto& sweep_point = st.tradeoff.loaded();
+  const bool sweep_in_plane = sweep_point && sweep_point->task == s.config.task &&
+                              sweep_point->outcome_space == s.outcome && scene_outcomes(s) &&
+                              sweep_point->outcomes.cols() == 2;
+  key.add(sweep_in_plane ? static_cast<const void*>(&*sweep_point) : nullptr);
   key.add(st.orbit.yaw).add(st.orbit.pitch).add(st.orbit.distance).add(st.orbit.target);
   // The 3-D scene is costly under llvmpipe: its replay advances at the live redraw rate.
   const std::uint64_t data = Key().add(&s).add(d.step).value();
@@ -289,8 +295,25 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
         dl.begin_layer(cam.transform(), cam.viewport);
         draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
       }
+      if (sweep_in_plane) {
+        dl.begin_layer(cam.transform(), cam.viewport);
+        const Mat& o = sweep_point->outcomes;
+        for (Eigen::Index i = 0; i < o.rows(); ++i) {
+          dl.point(Eigen::Vector2f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1))), tradeoff_color(), 7.0f,
+                   ui::colors::kWhite);
+        }
+      }
     } else {
       ui::TableTennisView::draw(dl, d, st.orbit, panel);
+      if (sweep_in_plane) {  // on the table top, seen in 3-D
+        dl.begin_layer(st.orbit.transform(), st.orbit.viewport);
+        const float z = static_cast<float>(d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002);
+        const Mat& o = sweep_point->outcomes;
+        for (Eigen::Index i = 0; i < o.rows(); ++i) {
+          dl.point(Eigen::Vector3f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1)), z), tradeoff_color(), 7.0f,
+                   ui::colors::kWhite);
+        }
+      }
       if (marks) {  // on the table top, seen in 3-D
         dl.begin_layer(st.orbit.transform(), st.orbit.viewport);
         const double z = d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002;
