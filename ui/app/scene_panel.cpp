@@ -88,6 +88,23 @@ void draw_rally(ui::DrawList& dl, const RallyResult& r, int revealed, const Tabl
   dl.point(Eigen::Vector2f(last.ball.landing.cast<float>()), c, 14.0f, ui::colors::kBlack);
 }
 
+// The Trade-off tab's loaded sweep point, when it is of this task and outcome space and its
+// outcomes are points of the scene's plane; null otherwise.
+const LoadedPoint* sweep_points_in_plane(const AppState& st, const Snapshot& s) {
+  const auto& p = st.tradeoff.loaded();
+  const bool in_plane =
+      p && p->task == s.config.task && p->outcome_space == s.outcome && scene_outcomes(s) && p->outcomes.cols() == 2;
+  return in_plane ? &*p : nullptr;
+}
+
+// Its outcomes as purple dots, as in the Outcomes view (into the current 2-D layer).
+void draw_sweep_points(ui::DrawList& dl, const Mat& o, float size) {
+  for (Eigen::Index i = 0; i < o.rows(); ++i) {
+    dl.point(Eigen::Vector2f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1))), tradeoff_color(), size,
+             ui::colors::kWhite);
+  }
+}
+
 void reacher_toolbar(AppState& st) {
   auto tool = [&](const char* label, SceneTool t, const char* name) {
     if (ImGui::RadioButton(label, st.settings.tool == t)) st.settings.tool = t;
@@ -199,13 +216,9 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   Key key;
   key.add(w).add(h).add(d.overlay_final).add(d.animated).add(d.step).add(st.editor.selected());
   key.add(st.editor.target()).add(picked_trace);
-  // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane
-  // (the reacher's joint positions, in metres): purple dots, as in the Outcomes view.
-  const auto& sweep_point = st.tradeoff.loaded();
-  const bool sweep_in_plane = sweep_point && sweep_point->task == s.config.task &&
-                              sweep_point->outcome_space == s.outcome && s.space.dim == 2 && s.space.unit == "m" &&
-                              sweep_point->outcomes.cols() == 2;
-  key.add(sweep_in_plane ? static_cast<const void*>(&*sweep_point) : nullptr);
+  // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane.
+  const LoadedPoint* sweep_point = sweep_points_in_plane(st, s);
+  key.add(static_cast<const void*>(sweep_point));
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   const std::uint64_t data = Key().add(&s).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
@@ -217,13 +230,9 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
       dl.begin_layer(cam.transform(), cam.viewport);
       draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
     }
-    if (sweep_in_plane) {
+    if (sweep_point) {
       dl.begin_layer(cam.transform(), cam.viewport);
-      const Mat& o = sweep_point->outcomes;
-      for (Eigen::Index i = 0; i < o.rows(); ++i) {
-        dl.point(Eigen::Vector2f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1))), tradeoff_color(), 6.0f,
-                 ui::colors::kWhite);
-      }
+      draw_sweep_points(dl, sweep_point->outcomes, 6.0f);
     }
     st.scene.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
     st.scene.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -273,11 +282,8 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   key.add(w).add(h).add(d.show_paths).add(d.animated).add(top).add(rally).add(picked_trace).add(st.skills.revealed());
   key.add(st.skills.rally() ? &*st.skills.rally() : nullptr);
   // A sweep point's final landing points (the Trade-off tab), purple as in the Outcomes view.
-  const auto& sweep_point = st.tradeoff.loaded();
-  const bool sweep_in_plane = sweep_point && sweep_point->task == s.config.task &&
-                              sweep_point->outcome_space == s.outcome && scene_outcomes(s) &&
-                              sweep_point->outcomes.cols() == 2;
-  key.add(sweep_in_plane ? static_cast<const void*>(&*sweep_point) : nullptr);
+  const LoadedPoint* sweep_point = sweep_points_in_plane(st, s);
+  key.add(static_cast<const void*>(sweep_point));
   key.add(st.orbit.yaw).add(st.orbit.pitch).add(st.orbit.distance).add(st.orbit.target);
   // The 3-D scene is costly under llvmpipe: its replay advances at the live redraw rate.
   const std::uint64_t data = Key().add(&s).add(d.step).value();
@@ -295,17 +301,13 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
         dl.begin_layer(cam.transform(), cam.viewport);
         draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
       }
-      if (sweep_in_plane) {
+      if (sweep_point) {
         dl.begin_layer(cam.transform(), cam.viewport);
-        const Mat& o = sweep_point->outcomes;
-        for (Eigen::Index i = 0; i < o.rows(); ++i) {
-          dl.point(Eigen::Vector2f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1))), tradeoff_color(), 7.0f,
-                   ui::colors::kWhite);
-        }
+        draw_sweep_points(dl, sweep_point->outcomes, 7.0f);
       }
     } else {
       ui::TableTennisView::draw(dl, d, st.orbit, panel);
-      if (sweep_in_plane) {  // on the table top, seen in 3-D
+      if (sweep_point) {  // on the table top, seen in 3-D
         dl.begin_layer(st.orbit.transform(), st.orbit.viewport);
         const float z = static_cast<float>(d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002);
         const Mat& o = sweep_point->outcomes;
