@@ -12,6 +12,12 @@
 
 namespace es::app {
 
+// Whether a worker's result can be taken now without waiting (the UI thread's only question).
+template <class T>
+bool job_ready(const std::future<T>& f) {
+  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+}
+
 class AsyncDrawList {
  public:
   bool busy() const { return job_.valid(); }
@@ -30,7 +36,7 @@ class AsyncDrawList {
   }
   // Draws a finished list into `canvas`; true if it did (never waits for an unfinished one).
   bool finish(ViewCanvas& canvas, ui::DebugDraw& dd, double now) {
-    if (!job_.valid() || job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+    if (!job_ready(job_)) return false;
     auto [dl, cost] = job_.get();
     canvas.render(dd, dl, w_, h_, view_, data_, now);
     canvas.set_cost(cost);

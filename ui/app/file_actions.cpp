@@ -41,7 +41,7 @@ void save_session(AppState& st) {
 void poll_saves(AppState& st) {
   auto& v = st.pending_saves;
   for (auto it = v.begin(); it != v.end();) {
-    if (it->second.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+    if (!job_ready(it->second)) {
       ++it;
       continue;
     }

@@ -3,16 +3,9 @@
 #include <chrono>
 
 #include "engine/learning/learner.hpp"
+#include "ui/app/async_draw.hpp"
 
 namespace es::app {
-namespace {
-
-template <class T>
-bool ready(const std::future<T>& f) {
-  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-}
-
-}  // namespace
 
 void SkillsState::collect(const Snapshot& s) {
   if (!s.task) return;
@@ -91,12 +84,12 @@ bool SkillsState::play(const Snapshot& s, const RallySettings& settings) {
 std::string SkillsState::poll(double dt) {
   std::string error;
   try {
-    if (ready(pick_job_)) picked_ = pick_job_.get();
+    if (job_ready(pick_job_)) picked_ = pick_job_.get();
   } catch (const std::exception& e) {
     error = std::string("picking a skill failed: ") + e.what();
   }
   try {
-    if (ready(rally_job_)) {
+    if (job_ready(rally_job_)) {
       rally_ = rally_job_.get();
       rally_settings_ = playing_settings_;
       reveal_ = 0;

@@ -10,18 +10,10 @@
 #include "engine/sweep/sweep_merge.hpp"
 #include "engine/sweep/sweep_plan.hpp"
 #include "engine/sweep/sweep_runner.hpp"
+#include "ui/app/async_draw.hpp"
 #include "ui/data/run_data.hpp"
 
 namespace es::app {
-namespace {
-
-template <class T>
-bool ready(const std::future<T>& f) {
-  return f.valid() && f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
-}
-
-}  // namespace
-
 SweepPreset sweep_preset(const ExperimentConfig& live, const SweepRequest& r) {
   const nlohmann::json config = live.to_json();
   nlohmann::ordered_json base = nlohmann::ordered_json::object();
@@ -133,7 +125,7 @@ std::string TradeoffState::poll(double dt, std::string* note) {
   std::string error;
   since_merge_ += dt;
   try {
-    if (ready(run_job_)) {
+    if (job_ready(run_job_)) {
       const std::string summary = run_job_.get();
       if (note) *note = "sweep " + (dir_ ? dir_->string() : std::string()) + ": " + summary;
       merge_wanted_ = true;
@@ -143,7 +135,7 @@ std::string TradeoffState::poll(double dt, std::string* note) {
     merge_wanted_ = true;
   }
   try {
-    if (ready(merge_job_)) {
+    if (job_ready(merge_job_)) {
       Merged m = merge_job_.get();
       if (dir_ && m.dir == *dir_) {
         front_ = std::move(m.front);
@@ -156,7 +148,7 @@ std::string TradeoffState::poll(double dt, std::string* note) {
     error = std::string("reading the sweep failed: ") + e.what();
   }
   try {
-    if (ready(load_job_)) loaded_ = load_job_.get();
+    if (job_ready(load_job_)) loaded_ = load_job_.get();
   } catch (const std::exception& e) {
     error = std::string("loading the point's samples failed: ") + e.what();
   }
