@@ -39,14 +39,9 @@ std::string tick_label(double v, double step) {
   return s;
 }
 
-namespace {
-double tick_step(const std::vector<double>& t) {
-  return t.size() > 1 ? t[1] - t[0] : 1.0;
-}
-// 10^t as "1e−5", "3.2e−3" (t a tick of a log10 axis).
-std::string log10_tick_label(double t) {
-  const double v = std::pow(10.0, t);
-  const int e = static_cast<int>(std::floor(t + 1e-9));
+std::string scientific_label(double v) {
+  if (v == 0) return "0";
+  const int e = static_cast<int>(std::floor(std::log10(std::abs(v)) + 1e-9));
   const double m = v / std::pow(10.0, e);
   char buf[48];
   if (std::abs(m - std::round(m)) < 0.05) {
@@ -57,6 +52,11 @@ std::string log10_tick_label(double t) {
   std::string s = buf;
   for (std::size_t p = s.find('-'); p != std::string::npos; p = s.find('-', p)) s.replace(p, 1, "\u2212");
   return s;
+}
+
+namespace {
+double tick_step(const std::vector<double>& t) {
+  return t.size() > 1 ? t[1] - t[0] : 1.0;
 }
 }  // namespace
 
@@ -88,7 +88,7 @@ void draw_axes(DrawList& dl, const Font& font, const Camera2D& cam, const AxesLa
     const float x = cam.to_pixel({t, 0}).x();
     dl.line(Eigen::Vector2f(x, a.bottom()), Eigen::Vector2f(x, a.bottom() + 5), colors::kAxis, 1.2f);
     if (labels.x_tick_labels) {
-      const std::string text = labels.x_log10 ? log10_tick_label(t) : tick_label(t, tick_step(xt));
+      const std::string text = labels.x_log10 ? scientific_label(std::pow(10.0, t)) : tick_label(t, tick_step(xt));
       font.draw(dl, {x, a.bottom() + 8}, text, {.size = s.tick_text, .align_x = 0.5f});
     }
   }

@@ -22,6 +22,9 @@ Rect plot_area(const Rect& panel, const PlotStyle& style = {});
 // Tick positions at 1, 2 or 5 times a power of ten covering [lo, hi], about `target` of them.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 std::string tick_label(double value, double step);
+// 1e-05 as "1e−5", 3.2e-3 as "3.2e−3" (one significant digit more when the mantissa is not whole;
+// a typographic minus): log-axis ticks and small quantities in figures.
+std::string scientific_label(double value);
 
 struct AxesLabels {
   std::string x, y, title;

@@ -94,22 +94,6 @@ bool has_mean(const nlohmann::json& s, const char* key) {
   return it != s.end() && it->is_object() && it->contains("mean") && (*it)["mean"].is_number();
 }
 
-std::string sci(double v) {
-  // 1e-05 -> "1e−5", 3.2e-3 -> "3.2e−3"
-  if (v == 0) return "0";
-  const int e = static_cast<int>(std::floor(std::log10(std::abs(v)) + 1e-9));
-  double m = v / std::pow(10.0, e);
-  char buf[48];
-  if (std::abs(m - std::round(m)) < 0.05) {
-    std::snprintf(buf, sizeof buf, "%.0fe%d", std::round(m), e);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.1fe%d", m, e);
-  }
-  std::string s = buf;
-  for (std::size_t p = s.find('-'); p != std::string::npos; p = s.find('-', p)) s.replace(p, 1, "\u2212");
-  return s;
-}
-
 struct Box {
   double x0 = std::numeric_limits<double>::max(), x1 = -std::numeric_limits<double>::max(), y0 = x0, y1 = x1;
   void add(double x, double y) {
@@ -350,7 +334,7 @@ std::string beta_text(double beta) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, beta);
     return buf;
   }
-  return sci(beta);
+  return scientific_label(beta);
 }
 
 std::vector<PaperRow> paper_rows(const std::string& task, const std::string& outcome, std::string* table) {
