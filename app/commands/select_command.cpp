@@ -54,20 +54,12 @@ nlohmann::json result_json(const SelectionResult& r) {
   return j;
 }
 
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 nlohmann::json distance_stats(const std::vector<double>& d) {
-  return {{"median", percentile(d, 0.5)}, {"p90", percentile(d, 0.9)}, {"mean", [&] {
-                                                                          double s = 0;
-                                                                          for (double x : d) s += x;
-                                                                          return s / static_cast<double>(d.size());
-                                                                        }()}};
+  return {{"median", quantile(d, 0.5)}, {"p90", quantile(d, 0.9)}, {"mean", [&] {
+                                                                      double s = 0;
+                                                                      for (double x : d) s += x;
+                                                                      return s / static_cast<double>(d.size());
+                                                                    }()}};
 }
 
 }  // namespace

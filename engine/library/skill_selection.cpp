@@ -19,6 +19,8 @@ std::string point_text(const Vec& v) {
   return s + ")";
 }
 
+}  // namespace
+
 double quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const double pos = q * static_cast<double>(v.size() - 1);
@@ -26,8 +28,6 @@ double quantile(std::vector<double> v, double q) {
   const auto hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
-
-}  // namespace
 
 LocalEstimate estimate_parameters(const SkillLibrary& library, const Vec& target, int neighbours) {
   const Mat& O = library.outcome;

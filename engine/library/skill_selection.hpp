@@ -73,6 +73,9 @@ struct SelectionResult {
 SelectionResult select_skill(const std::shared_ptr<const Task>& task, const SkillLibrary& library,
                              const OutcomeReach& reach, const Vec& target, const SelectionSettings& settings);
 
+// The q-quantile of v (linear interpolation between order statistics); v non-empty.
+double quantile(std::vector<double> v, double q);
+
 // Targets for measuring a library: `count` points drawn uniformly inside its reach ("hull"), or
 // uniformly over the outcome space's region of interest ("region": OutcomeSpace::region_lo/hi,
 // the domain box when the task gives none).
