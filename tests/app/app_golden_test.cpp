@@ -16,24 +16,13 @@ void step_all(HeadlessApp& h, int iterations) {
   }
 }
 
-void expect_golden(HeadlessApp& h, const std::string& name) {
-  h.frame(12);  // pictures redrawn for the final snapshots
-  h.settle();   // background builds done (the replay step differs: it is off in goldens)
-  const ui::Image img = h.screenshot();
-  if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
-  // The renderer goldens' tolerance (tests/golden/README.md: 5/255, 0.1 % of the pixels): the app's
-  // frames are as deterministic as the views', since learners are paused at fixed iterations.
-  const std::string msg = ui::testing::check_golden(name, img);
-  EXPECT_TRUE(msg.empty()) << msg;
-}
-
 TEST(AppGolden, ReacherEmpoweredAfterThreeIterations) {
   AppOptions o = test_options("reacher", 30);
   o.config.algorithm = "empowered";
   o.config.update.beta = 1000;
   HeadlessApp h(std::move(o));
   step_all(h, 3);
-  expect_golden(h, "app_reacher");
+  expect_app_golden(h, "app_reacher");
 }
 
 TEST(AppGolden, TableTennisAfterTwoIterations) {
@@ -41,7 +30,7 @@ TEST(AppGolden, TableTennisAfterTwoIterations) {
   o.config.algorithm = "reps";
   HeadlessApp h(std::move(o));
   step_all(h, 2);
-  expect_golden(h, "app_table_tennis");
+  expect_app_golden(h, "app_table_tennis");
 }
 
 TEST(AppGolden, CompareRepsWithEmpowered) {
@@ -51,7 +40,7 @@ TEST(AppGolden, CompareRepsWithEmpowered) {
   ASSERT_TRUE(h.state().learners.add("empowered", 1000));
   h.state().learners.set_active(1);
   step_all(h, 4);
-  expect_golden(h, "app_compare");
+  expect_app_golden(h, "app_compare");
 }
 
 TEST(AppGolden, RankViewAndLearnedUtility) {
@@ -73,7 +62,7 @@ TEST(AppGolden, RankViewAndLearnedUtility) {
   h.click(h.at("heatmap_utility"));
   h.state().rank.mark_best(1);
   h.state().rank.mark_worst(4);
-  expect_golden(h, "app_rank_utility");
+  expect_app_golden(h, "app_rank_utility");
 }
 
 }  // namespace

@@ -19,24 +19,6 @@ void step_to(HeadlessApp& h, int iterations) {
   for (int i = 0; i < 200 && h.state().skills.iterations() < 1; ++i) h.frame();
 }
 
-template <class P>
-bool frames_until(HeadlessApp& h, P pred, int frames = 3000) {
-  for (int i = 0; i < frames && !pred(); ++i) {
-    h.frame();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return pred();
-}
-
-void expect_golden(HeadlessApp& h, const std::string& name) {
-  h.frame(12);
-  h.settle();
-  const ui::Image img = h.screenshot();
-  if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
-  const std::string msg = ui::testing::check_golden(name, img);
-  EXPECT_TRUE(msg.empty()) << msg;
-}
-
 TEST(AppSkills, ClickingAnOutcomePicksAndReplaysASkill) {
   AppOptions o = test_options("reacher", 30);
   o.config.algorithm = "empowered";
@@ -53,7 +35,8 @@ TEST(AppSkills, ClickingAnOutcomePicksAndReplaysASkill) {
   // A click in the Outcomes view picks a skill and brings the Skills tab forward.
   h.settle();  // the Outcomes picture is there to be clicked
   h.click(h.at("outcomes"));
-  ASSERT_TRUE(frames_until(h, [&] { return h.state().skills.picked().has_value(); }));
+  ASSERT_TRUE(frames_until(
+      h, [&] { return h.state().skills.picked().has_value(); }, 3000));
   const PickedSkill& p = *h.state().skills.picked();
   ASSERT_EQ(p.result.requested.size(), 2);
   EXPECT_TRUE(p.result.achieved.allFinite());
@@ -64,12 +47,13 @@ TEST(AppSkills, ClickingAnOutcomePicksAndReplaysASkill) {
   h.frame(2);
   h.at("library_size");  // the tab is in front
   h.at("picked");
-  expect_golden(h, "app_skill_pick");
+  expect_app_golden(h, "app_skill_pick");
 
   // A click in the workspace (drag tool, no obstacle there) asks for a middle joint there.
   h.state().skills.clear_pick();
   h.click(h.at("scene"));
-  ASSERT_TRUE(frames_until(h, [&] { return h.state().skills.picked().has_value(); }));
+  ASSERT_TRUE(frames_until(
+      h, [&] { return h.state().skills.picked().has_value(); }, 3000));
   EXPECT_TRUE(h.state().skills.picked()->result.achieved.allFinite());
 }
 
@@ -84,7 +68,8 @@ TEST(AppSkills, TableTennisRallyModeShowsTheMatch) {
   h.state().rally_count = 60;
   h.state().skills.reveal_rate = 1e9;  // the whole match at once: a stable golden
   h.click(h.at("play_rallies"));
-  const bool done = frames_until(h, [&] { return h.state().skills.rally().has_value(); });
+  const bool done = frames_until(
+      h, [&] { return h.state().skills.rally().has_value(); }, 3000);
   for (const auto& l : h.state().log) std::cerr << "log: " << l.text << "\n";
   ASSERT_TRUE(done);
   EXPECT_EQ(h.state().settings.tt_camera, TableTennisCamera::kRally);
@@ -93,7 +78,7 @@ TEST(AppSkills, TableTennisRallyModeShowsTheMatch) {
   h.frame(2);
   EXPECT_EQ(h.state().skills.revealed(), 60);
   h.at("rally_score");
-  expect_golden(h, "app_rally");
+  expect_app_golden(h, "app_rally");
 }
 
 }  // namespace

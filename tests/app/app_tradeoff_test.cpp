@@ -17,15 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <class P>
-bool frames_until(HeadlessApp& h, P pred, int frames = 4000) {
-  for (int i = 0; i < frames && !pred(); ++i) {
-    h.frame();
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  return pred();
-}
-
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(ES_TEST_OUTPUT_DIR) / name;
   fs::remove_all(d);
@@ -53,6 +44,19 @@ fs::path tiny_sweep(const std::string& task = "reacher") {
   return root;
 }
 
+// One learner iteration, then the sweep opened through the Trade-off tab's field and button;
+// true once its front has a marker per setting (3).
+bool open_sweep(HeadlessApp& h, const fs::path& sweep) {
+  h.state().learners.step();
+  if (!h.state().learners.active().wait_for_iteration(1, std::chrono::seconds(60))) return false;
+  h.state().show_tradeoff_tab = true;
+  h.frame(2);
+  h.state().sweep_open_path = sweep.string();
+  h.click(h.at("tradeoff_open"));
+  TradeoffState& t = h.state().tradeoff;
+  return frames_until(h, [&] { return t.front() && t.markers.size() == 3; });
+}
+
 ImVec2 marker_at(HeadlessApp& h, int i) {
   const WidgetRect r = h.state().widgets.at("tradeoff_front");
   const Eigen::Vector2f m = h.state().tradeoff.markers.at(static_cast<std::size_t>(i));
@@ -62,14 +66,8 @@ ImVec2 marker_at(HeadlessApp& h, int i) {
 TEST(AppTradeoff, OpensASweepHoversAPointAndLoadsItsSamples) {
   const fs::path sweep = tiny_sweep();
   HeadlessApp h(test_options("reacher", 20));
-  h.state().learners.step();
-  ASSERT_TRUE(h.state().learners.active().wait_for_iteration(1, std::chrono::seconds(60)));
-  h.state().show_tradeoff_tab = true;
-  h.frame(2);
-  h.state().sweep_open_path = sweep.string();
-  h.click(h.at("tradeoff_open"));
   TradeoffState& t = h.state().tradeoff;
-  ASSERT_TRUE(frames_until(h, [&] { return t.front() && t.markers.size() == 3; }));
+  ASSERT_TRUE(open_sweep(h, sweep));
   EXPECT_EQ(t.points(), 3);
   EXPECT_EQ(t.done(), 3);
   ASSERT_EQ(t.front()->settings.size(), 3u);
@@ -106,12 +104,7 @@ TEST(AppTradeoff, OpensASweepHoversAPointAndLoadsItsSamples) {
 
   h.move({r.min.x + 2, r.max.y - 2});         // no tooltip in the golden
   h.state().sweep_open_path = "sweeps/tiny";  // nor the build directory's path
-  h.frame(12);
-  h.settle();
-  const ui::Image img = h.screenshot();
-  if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
-  const std::string msg = ui::testing::check_golden("app_tradeoff", img);
-  EXPECT_TRUE(msg.empty()) << msg;
+  expect_app_golden(h, "app_tradeoff");
 
   h.click(h.at("tradeoff_clear"));
   EXPECT_FALSE(t.loaded().has_value());
@@ -121,14 +114,8 @@ TEST(AppTradeoff, OpensASweepHoversAPointAndLoadsItsSamples) {
 TEST(AppTradeoff, ATableTennisPointLoadsItsLandingPoints) {
   const fs::path sweep = tiny_sweep("table-tennis");
   HeadlessApp h(test_options("table-tennis", 12));
-  h.state().learners.step();
-  ASSERT_TRUE(h.state().learners.active().wait_for_iteration(1, std::chrono::seconds(60)));
-  h.state().show_tradeoff_tab = true;
-  h.frame(2);
-  h.state().sweep_open_path = sweep.string();
-  h.click(h.at("tradeoff_open"));
   TradeoffState& t = h.state().tradeoff;
-  ASSERT_TRUE(frames_until(h, [&] { return t.front() && t.markers.size() == 3; }));
+  ASSERT_TRUE(open_sweep(h, sweep));
   h.click(marker_at(h, 2));
   ASSERT_TRUE(frames_until(h, [&] { return t.loaded().has_value(); }));
   EXPECT_EQ(t.loaded()->outcome_space, "landing-position");

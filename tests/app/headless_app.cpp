@@ -3,9 +3,19 @@
 #include <gtest/gtest.h>
 #include <imgui_impl_opengl3.h>
 
+#include "tests/ui/golden.hpp"
 #include "ui/gl/gl.hpp"
 
 namespace es::app::testing {
+
+void expect_app_golden(HeadlessApp& h, const std::string& name) {
+  h.frame(12);
+  h.settle();
+  const ui::Image img = h.screenshot();
+  if (ui::testing::updating_goldens()) ui::testing::record_renderer(h.gl_info().renderer, h.gl_info().version);
+  const std::string msg = ui::testing::check_golden(name, img);
+  EXPECT_TRUE(msg.empty()) << msg;
+}
 
 AppOptions test_options(const std::string& task, int samples) {
   AppOptions o;

@@ -59,6 +59,23 @@ bool HeadlessApp::wait_for(P pred, double seconds) {
   return pred(*app_->state().learners.active_snapshot());
 }
 
+// Runs frames (2 ms apart, for the workers) until `pred()` holds or `frames` have run; returns pred().
+template <class P>
+bool frames_until(HeadlessApp& h, P pred, int frames = 4000) {
+  for (int i = 0; i < frames && !pred(); ++i) {
+    h.frame();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return pred();
+}
+
+// The whole window against tests/app/golden/NAME.png: 12 frames so the pictures are redrawn for
+// the final snapshots, then until no background build is left (the replay step is off in
+// goldens), with the renderer goldens' tolerance (tests/golden/README.md: 5/255, 0.1 % of the
+// pixels); the app's frames are as deterministic as the views' when learners are paused at fixed
+// iterations.
+void expect_app_golden(HeadlessApp& h, const std::string& name);
+
 // A small, quick configuration for tests: the reacher with few samples.
 AppOptions test_options(const std::string& task = "reacher", int samples = 20);
 
