@@ -41,6 +41,6 @@ endif()
 if(NOT ES_ENGINE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
-add_subdirectory(app)  # the interactive app (issue 5): tests/app/CMakeLists.txt
+add_subdirectory(studio)  # the window application (issue 5): tests/studio/CMakeLists.txt
 add_subdirectory(cli)  # the real binary under hostile input and kills (issue 11)
 add_subdirectory(soak)  # long runs, label soak (not in the normal suite)

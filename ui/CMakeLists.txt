@@ -37,8 +37,8 @@ add_custom_command(
   VERBATIM)
 
 file(GLOB_RECURSE UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# ui/app/ (the interactive app) has its own CMakeLists.txt on top of es_ui.
-list(FILTER UI_SOURCES EXCLUDE REGEX "/(imgui|app)/")
+# ui/studio/ (the window application) has its own CMakeLists.txt on top of es_ui.
+list(FILTER UI_SOURCES EXCLUDE REGEX "/(imgui|studio)/")
 add_library(es_ui STATIC ${UI_SOURCES} ${SHADER_CPP})
 target_include_directories(es_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(es_ui PUBLIC es_engine es_glad PkgConfig::IMGUI PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG)
@@ -63,6 +63,6 @@ set_source_files_properties(${IMGUI_BACKENDS}/imgui_impl_opengl3.cpp PROPERTIES
   COMPILE_OPTIONS "-include;glad/gl.h;-w")
 target_link_libraries(es_ui_imgui PUBLIC es_glad PkgConfig::IMGUI)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
-  add_subdirectory(app)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(studio)
 endif()

@@ -9,8 +9,8 @@
 #include "app/commands/flag_values.hpp"
 #include "engine/core/error.hpp"
 #include "engine/core/limits.hpp"
-#include "ui/app/glfw_window.hpp"
 #include "ui/export/view_export.hpp"
+#include "ui/studio/glfw_window.hpp"
 
 namespace es::app {
 
@@ -25,7 +25,7 @@ struct GuiFlags {
 };
 
 int run_gui(const GuiFlags& f) {
-  WindowOptions o;
+  studio::WindowOptions o;
   // Every flag is checked before the window opens: an X error on a 100000-pixel window is no
   // message.
   std::tie(o.width, o.height) = ui::parse_size(f.size, limits::kMinWindowWidth, limits::kMinWindowHeight);
@@ -44,7 +44,7 @@ int run_gui(const GuiFlags& f) {
   o.quit_after_frames = f.quit_after_frames;
   o.vsync = !f.no_vsync;
   o.report_frame_times = f.frame_times;
-  return run_window(std::move(o));
+  return studio::run_window(std::move(o));
 }
 }  // namespace
 

@@ -10,7 +10,7 @@ if [ $# -gt 0 ]; then
   exec "$root/build/app/empowered" "$@"
 fi
 # Without a display there is no window to open: run the headless Table I demo instead.
-if [ -z "${DISPLAY:-}" ] || [ ! -e "$root/ui/app" ]; then
+if [ -z "${DISPLAY:-}" ] || [ ! -e "$root/ui/studio" ]; then
   echo "no DISPLAY: running the headless Table I demo (the app, \`empowered gui\`, needs a display)" >&2
   cd "$root"
   exec "$root/build/app/empowered" table --preset assets/presets/reacher_table1.json --out out/table1

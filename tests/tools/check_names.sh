@@ -24,8 +24,8 @@ fi
 
 tasks='reacher|table-tennis'
 ALLOWED_TASK=(
-  'ui/app/scene_panel.cpp:.*const bool reacher = s.config.task == "reacher"'
-  'ui/app/file_actions.cpp:.*config.task == "reacher"'
+  'ui/studio/scene_panel.cpp:.*const bool reacher = s.config.task == "reacher"'
+  'ui/studio/file_actions.cpp:.*config.task == "reacher"'
   'ui/export/figures.cpp:.*r.task == "reacher"'
   'ui/export/figures.cpp:.*r.task == "table-tennis"'
   'ui/export/view_export.cpp:.*name == "reacher"'

@@ -1,8 +1,0 @@
-#pragma once
-#include "ui/app/app_state.hpp"
-
-namespace es::app {
-// Task, algorithm, beta/epsilon/alpha, samples, outcome space, run controls, compare learners,
-// files and the message log.
-void draw_controls_panel(AppState& st);
-}  // namespace es::app

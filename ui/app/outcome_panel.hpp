@@ -1,9 +1,0 @@
-#pragma once
-#include "ui/app/app_state.hpp"
-
-namespace es::app {
-// The outcome view of the active learner: its samples' outcomes, the RBF centres, and a heatmap
-// of either the learned density p(o) or the utility learned from the user's rankings; in
-// compare mode the other learners' outcomes in their colours.
-void draw_outcome_panel(AppState& st);
-}  // namespace es::app

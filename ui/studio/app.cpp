@@ -1,0 +1,157 @@
+#include "ui/studio/app.hpp"
+
+#include <imgui.h>
+
+#include "ui/draw/font_data.hpp"
+#include "ui/studio/app_state.hpp"
+#include "ui/studio/controls_panel.hpp"
+#include "ui/studio/file_actions.hpp"
+#include "ui/studio/outcome_panel.hpp"
+#include "ui/studio/plots_panel.hpp"
+#include "ui/studio/samples_panel.hpp"
+#include "ui/studio/scene_panel.hpp"
+#include "ui/studio/skills_panel.hpp"
+#include "ui/studio/tradeoff_panel.hpp"
+
+namespace es::studio {
+
+namespace {
+
+// Default layout in fractions of the display (first run; later runs restore imgui.ini):
+// controls on the left, scene and outcomes on top, plots and samples below.
+struct Slot {
+  const char* name;
+  float x, y, w, h;
+};
+constexpr Slot kLayout[] = {
+    {"Controls", 0.0f, 0.0f, 0.23f, 1.0f},  {"Scene", 0.23f, 0.0f, 0.43f, 0.6f},
+    {"Outcomes", 0.66f, 0.0f, 0.34f, 0.6f}, {"Plots", 0.23f, 0.6f, 0.52f, 0.4f},
+    {"Samples", 0.75f, 0.6f, 0.25f, 0.4f},
+};
+
+void place(const char* name) {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  for (const Slot& s : kLayout) {
+    if (std::string_view(s.name) != name) continue;
+    ImGui::SetNextWindowPos(ImVec2(s.x * d.x, s.y * d.y), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(s.w * d.x, s.h * d.y), ImGuiCond_FirstUseEver);
+  }
+}
+
+}  // namespace
+
+void setup_imgui_style(float font_size) {
+  ImGuiIO& io = ImGui::GetIO();
+  // The scene is drawn under the mouse: only title bars move windows.
+  io.ConfigWindowsMoveFromTitleBarOnly = true;
+  ImFontConfig cfg;
+  cfg.FontDataOwnedByAtlas = false;  // the font lives in the binary (ui/draw/font_data)
+  static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2212, 0};  // Latin, Greek, dashes
+  io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(ui::font_data()), static_cast<int>(ui::font_size()),
+                                 font_size, &cfg, kRanges);
+  ImGui::StyleColorsLight();
+  ImGuiStyle& style = ImGui::GetStyle();
+  style.WindowRounding = 0.0f;
+  style.FrameRounding = 3.0f;
+  style.GrabRounding = 3.0f;
+  style.WindowBorderSize = 1.0f;
+  style.ItemSpacing = ImVec2(6, 5);
+  style.Colors[ImGuiCol_WindowBg] = ImVec4(0.97f, 0.97f, 0.97f, 1.0f);
+  style.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.20f, 0.38f, 0.60f, 1.0f);
+  style.Colors[ImGuiCol_TitleBg] = ImVec4(0.55f, 0.64f, 0.75f, 1.0f);
+  style.Colors[ImGuiCol_Text] = ImVec4(0.12f, 0.12f, 0.12f, 1.0f);
+}
+
+App::App(AppOptions options)
+    : st_(std::make_unique<AppState>(std::move(options.config), options.start_paused, std::move(options.settings))) {
+  if (!options.session.empty()) {
+    st_->session_path = options.session;
+    load_session(*st_);
+  }
+}
+
+App::~App() = default;
+
+void App::frame() {
+  AppState& st = *st_;
+  st.frame_snapshot = st.learners.active_snapshot();
+  // Each snapshot's messages (warnings, rejected commands) go to the log once.
+  for (int k = 0; k < st.learners.size(); ++k) {
+    const auto s = st.learners.at(k).snapshot();
+    const Snapshot*& seen = st.seen[&st.learners.at(k)];
+    if (seen == s.get()) continue;
+    seen = s.get();
+    for (const auto& m : s->messages)
+      st.warning((st.learners.size() > 1 ? "learner " + std::to_string(k + 1) + ": " : "") + m);
+  }
+  poll_saves(st);
+  update_skills(st, *st.frame_snapshot);
+  update_tradeoff(st);
+  const ImGuiIO& io = ImGui::GetIO();
+  st.time += io.DeltaTime;
+  st.data_redraw_done = false;
+  if (!io.WantTextInput && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Space), false)) {
+    st.paused = !st.paused;
+    st.learners.set_paused(st.paused);
+  }
+  place("Controls");
+  draw_controls_panel(st);
+  place("Scene");
+  draw_scene_panel(st);
+  place("Outcomes");
+  draw_outcome_panel(st);
+  place("Plots");
+  draw_plots_panel(st);
+  place("Samples");
+  draw_samples_panel(st);
+}
+
+LearnerSet& App::learners() {
+  return st_->learners;
+}
+AppSettings& App::settings() {
+  return st_->settings;
+}
+AppState& App::state() {
+  return *st_;
+}
+
+std::optional<WidgetRect> App::widget(const std::string& name) const {
+  const auto it = st_->widgets.find(name);
+  if (it == st_->widgets.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::filesystem::path> App::take_window_screenshot_request() {
+  auto p = std::move(st_->window_screenshot);
+  st_->window_screenshot.reset();
+  return p;
+}
+
+void App::request_window_screenshot(const std::filesystem::path& path) {
+  if (path.empty()) {
+    es::studio::request_window_screenshot(*st_);
+  } else {
+    st_->window_screenshot = path;
+  }
+}
+
+void App::screenshot_done(const std::filesystem::path& path, const std::string& error) {
+  if (error.empty()) {
+    st_->message("wrote " + path.string());
+  } else {
+    st_->message("window screenshot " + path.string() + " failed: " + error, true);
+  }
+}
+
+void App::request_quit() {
+  st_->quit = true;
+}
+bool App::quit_requested() const {
+  return st_->quit;
+}
+void App::set_frame_time(double ms) {
+  st_->frame_ms = ms;
+}
+
+}  // namespace es::studio

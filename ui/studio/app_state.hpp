@@ -1,0 +1,117 @@
+#pragma once
+// Everything the panels share for one window: the settings (how things are shown), the
+// learners (what is learned), and the UI's own state (selection, edits, pictures, log).
+// Panels are free functions over this struct, one file each.
+#include <imgui.h>
+
+#include <deque>
+#include <filesystem>
+#include <future>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ui/draw/camera.hpp"
+#include "ui/draw/debug_draw.hpp"
+#include "ui/studio/app_settings.hpp"
+#include "ui/studio/async_draw.hpp"
+#include "ui/studio/learner_set.hpp"
+#include "ui/studio/rank_state.hpp"
+#include "ui/studio/reacher_editor.hpp"
+#include "ui/studio/skills_state.hpp"
+#include "ui/studio/tradeoff_state.hpp"
+#include "ui/studio/view_canvas.hpp"
+
+namespace es::studio {
+
+// Values the user set that the learner has not applied yet: shown instead of the snapshot's
+// so that a slider does not jump back while an iteration is still running.
+struct Requested {
+  std::optional<double> beta, epsilon, alpha;
+  std::optional<int> samples;
+  std::optional<std::string> outcome, algorithm;
+  void settle(const Snapshot& s);  // drops what the snapshot already shows
+};
+
+struct WidgetRect {
+  ImVec2 min, max;
+  ImVec2 center() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
+};
+
+struct LogLine {
+  std::string text;
+  bool error = false;
+  bool warning = false;  // the learners' own warnings (numerics), not failed actions
+  int repeats = 1;       // the same line again and again (a warning every iteration) is one line
+};
+
+struct AppState {
+  AppState(ExperimentConfig config, bool start_paused, AppSettings s);
+
+  AppSettings settings;
+  LearnerSet learners;
+  std::map<const LearningSession*, Requested> requested;
+  std::uint64_t seed = 1;
+  bool paused = false;
+
+  // Pictures (need the GL context the app was created in).
+  std::unique_ptr<ui::DebugDraw> debug_draw;
+  // 2-D pictures antialias in their shaders (one sample); the 3-D table tennis scene needs MSAA.
+  ViewCanvas scene{1}, scene_3d{2}, outcomes{1}, curves{1};
+  AsyncDrawList outcomes_job;  // declared after the canvases: joined before they go
+  // Pictures are redrawn for new snapshots at most this often (see ViewCanvas::due).
+  double live_redraw_interval = 1.0 / 15.0;
+  double time = 0.0;  // seconds of UI time (sum of ImGui's DeltaTime)
+  // At most one picture per frame is redrawn for new data, so costs do not pile up in one frame.
+  bool data_redraw_done = false;
+  std::shared_ptr<const Snapshot> frame_snapshot;  // the active learner's, taken once per frame
+
+  // Scene interaction
+  ReacherEditor editor;
+  ui::OrbitCamera orbit;
+  bool orbit_initialised = false;
+  int selected_sample = 0;
+  double replay_time = 0.0;  // seconds into the selected rollout
+
+  // Skill library, picking by outcome, rallies (skills_panel.hpp)
+  SkillsState skills;
+  bool show_skills_tab = false;  // bring the Samples panel's Skills tab forward next frame
+  int pick_refine = 0;           // rollouts of the refining search (0: the estimate only)
+  int rally_chooser = 2, rally_opponent = 0, rally_count = 200;
+
+  // Sweeps: the Plots panel's Trade-off tab (tradeoff_panel.hpp)
+  TradeoffState tradeoff;
+  SweepRequest sweep_request;
+  std::string sweep_open_path;
+  ViewCanvas tradeoff_canvas{1};
+  AsyncDrawList tradeoff_job;                                      // after its canvas: joined before it goes
+  std::shared_ptr<std::vector<Eigen::Vector2f>> tradeoff_markers;  // the picture in flight's
+  std::string tradeoff_tooltip;    // this frame's, for tests ("" when no point is under the mouse)
+  bool show_tradeoff_tab = false;  // bring the Plots panel's Trade-off tab forward next frame
+
+  // Feedback
+  RankState rank;
+  int rank_drag_from = -1;
+
+  // Files
+  std::string session_path = "out/app/session.json";
+  std::string export_dir = "out/app/run";
+  std::optional<std::filesystem::path> window_screenshot;  // requested; the platform takes it
+  // Saves happen on the learner thread at its next safe point; polled each frame, never waited on.
+  std::vector<std::pair<std::string, std::future<std::string>>> pending_saves;
+
+  std::deque<LogLine> log;
+  std::map<const LearningSession*, const Snapshot*> seen;  // snapshots whose messages are logged
+  std::map<std::string, WidgetRect> widgets;               // last frame's rectangles, for tests
+  double frame_ms = 0.0;
+  bool quit = false;
+
+  Requested& requested_for(const LearningSession& s) { return requested[&s]; }
+  void message(std::string text, bool error = false);
+  void warning(std::string text);
+  // Records the last item's rectangle under `name`.
+  void remember(const std::string& name);
+};
+
+}  // namespace es::studio

@@ -1,0 +1,157 @@
+#include "ui/studio/glfw_window.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+// glad is the only GL header: GLFW must not pull in the system's GL/gl.h.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "ui/export/png.hpp"
+#include "ui/gl/gl.hpp"
+#include "ui/gl/gl_loader.hpp"
+#include "ui/studio/config_dir.hpp"
+#include "ui/studio/frame_stats.hpp"
+
+namespace es::studio {
+
+namespace {
+
+// Keys that are the window's business rather than a widget's: F12 screenshot, Ctrl+Q quit.
+// Installed before ImGui's backend, which chains to it after updating ImGui's own state.
+void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
+  auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+  if (!app || action != GLFW_PRESS) return;
+  if (key == GLFW_KEY_F12) app->request_window_screenshot();
+  if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) app->request_quit();
+}
+
+void glfw_error(int code, const char* text) {
+  std::cerr << "GLFW error " << code << ": " << text << "\n";
+}
+
+// The back buffer as an image, top row first.
+ui::Image read_back_buffer(int w, int h) {
+  ui::Image img;
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  std::vector<std::uint8_t> rows(img.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadBuffer(GL_BACK);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  const std::size_t stride = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {
+    std::copy_n(rows.data() + static_cast<std::size_t>(h - 1 - y) * stride, stride, img.rgba.data() + y * stride);
+  }
+  for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // the window is opaque
+  return img;
+}
+
+}  // namespace
+
+int run_window(WindowOptions o) {
+  glfwSetErrorCallback(glfw_error);
+  if (!glfwInit()) {
+    std::cerr << "error: could not initialise GLFW (is there a display? DISPLAY="
+              << (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") << ")\n";
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Empowered Skills Studio", nullptr, nullptr);
+  if (!window) {
+    std::cerr << "error: could not open a window with an OpenGL 3.3 core context\n";
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(o.vsync ? 1 : 0);
+  int status = 0;
+  try {
+    ui::load_gl(reinterpret_cast<ui::GlProcLoader>(glfwGetProcAddress));
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    const std::filesystem::path dir = o.config_dir.empty() ? config_dir() : o.config_dir;
+    // ImGui keeps the pointer: the string must live as long as the context.
+    const std::string ini = dir.empty() ? std::string() : (dir / "imgui.ini").string();
+    ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+    setup_imgui_style();
+    glfwSetKeyCallback(window, key_callback);
+    ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    {
+      App app(std::move(o.app));
+      glfwSetWindowUserPointer(window, &app);
+      FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); buffer swap
+      for (int frame = 0; !glfwWindowShouldClose(window) && !app.quit_requested(); ++frame) {
+        const auto t0 = std::chrono::steady_clock::now();
+        glfwPollEvents();
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const auto tb = std::chrono::steady_clock::now();
+        app.frame();
+        ImGui::Render();
+        const auto te = std::chrono::steady_clock::now();
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fw, fh);
+        glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        const bool last = o.quit_after_frames >= 0 && frame + 1 >= o.quit_after_frames;
+        std::optional<std::filesystem::path> shot = app.take_window_screenshot_request();
+        if (last && !o.screenshot.empty()) shot = o.screenshot;
+        if (shot) {
+          try {
+            ui::write_png(*shot, read_back_buffer(fw, fh));
+            app.screenshot_done(*shot, "");
+          } catch (const std::exception& e) {
+            app.screenshot_done(*shot, e.what());
+            if (last) status = 1;
+          }
+        }
+        const auto ts = std::chrono::steady_clock::now();
+        glfwSwapBuffers(window);
+        const auto t1 = std::chrono::steady_clock::now();
+        using ms_d = std::chrono::duration<double, std::milli>;
+        const double ms = ms_d(t1 - t0).count();
+        app.set_frame_time(ms);
+        if (frame >= o.warmup_frames) {
+          stats.add(ms);
+          build_stats.add(ms_d(te - tb).count());
+          swap_stats.add(ms_d(t1 - ts).count());
+        }
+        if (last) break;
+      }
+      if (o.report_frame_times) {
+        std::cout << stats.report() << "\n  of which app.frame() (panels, pictures): median "
+                  << build_stats.percentile(50) << " ms, p95 " << build_stats.percentile(95) << " ms; swap: median "
+                  << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95) << " ms" << std::endl;
+      }
+      glfwSetWindowUserPointer(window, nullptr);
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    status = 1;
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return status;
+}
+
+}  // namespace es::studio

@@ -1,0 +1,92 @@
+#include "ui/studio/snapshot_views.hpp"
+
+#include "ui/studio/learner_set.hpp"
+
+namespace es::studio {
+
+namespace {
+template <class Trace>
+std::vector<Trace> traces(const Snapshot& s) {
+  std::vector<Trace> out;
+  if (!s.last) return out;
+  for (const Rollout& r : s.last->rollouts) {
+    if (const Trace* t = std::get_if<Trace>(&r.trace)) out.push_back(*t);
+  }
+  return out;
+}
+}  // namespace
+
+ui::ReacherSceneData reacher_scene(const Snapshot& s) {
+  ui::ReacherSceneData d;
+  d.samples = traces<ReacherTrace>(s);
+  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
+  return d;
+}
+
+ui::TableTennisSceneData table_tennis_scene(const Snapshot& s) {
+  ui::TableTennisSceneData d;
+  d.samples = traces<TableTennisTrace>(s);
+  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
+  return d;
+}
+
+std::optional<ui::LastUpdate> last_update(const Snapshot& s) {
+  if (!s.last) return std::nullopt;
+  const UpdateReport& r = s.last->report;
+  if (r.mu.size() == 0) return std::nullopt;
+  ui::LastUpdate u;
+  u.algorithm = r.algorithm;
+  u.beta = r.beta;  // the dual's, in the units of mu
+  u.eta = r.eta;
+  u.centers = r.centers;
+  u.bandwidths = r.bandwidths;
+  u.mu = r.mu;
+  u.domain_lo = r.domain_lo;
+  u.domain_hi = r.domain_hi;
+  return u;
+}
+
+ui::OutcomeViewData outcome_data(const Snapshot& s) {
+  ui::OutcomeViewData d;
+  if (s.last && s.last->outcomes.cols() == (s.space.finite ? 1 : s.space.dim)) {
+    d.points = s.last->outcomes;
+    d.rewards = s.last->rewards;
+  } else {
+    // Switched space, no iteration in it yet: an empty view of the new space.
+    d.points.resize(0, s.space.finite ? 1 : s.space.dim);
+  }
+  d.finite = s.space.finite;
+  d.class_labels = s.space.labels;
+  d.unit = s.space.finite ? "" : s.space.unit;
+  d.lo = s.space.lo;
+  d.hi = s.space.hi;
+  if (s.space.dim == 2) d.axis_names = {"x", "y"};
+  if (s.space.dim == 1) d.axis_names = {s.space.name};
+  if (s.last && s.last->outcomes.cols() == d.points.cols()) d.update = last_update(s);
+  d.title = "outcomes: " + s.outcome;
+  return d;
+}
+
+ui::CurvesData curves_data(const std::vector<std::shared_ptr<const Snapshot>>& learners) {
+  ui::CurvesData data;
+  for (const char* key : {"reward_mean", "policy_entropy", "outcome_entropy"}) {
+    const MetricField& c = metric_field(key);
+    ui::CurvesData::Metric m;
+    m.column = c.key;
+    m.label = c.label;
+    for (const auto& s : learners) {
+      ui::CurveSeries series;
+      series.label = LearnerSet::label(s->config);
+      for (const IterationMetrics& it : s->history) {
+        series.iteration.push_back(it.iteration);
+        series.mean.push_back(it.*(c.member));
+        series.std.push_back(0.0);
+      }
+      m.runs.push_back(std::move(series));
+    }
+    data.metrics.push_back(std::move(m));
+  }
+  return data;
+}
+
+}  // namespace es::studio

@@ -1,0 +1,23 @@
+#pragma once
+// Snapshot -> view data for the renderer's views (the live counterpart of ui/data/scenes, which
+// does the same for run directories). Pure functions of the immutable snapshot.
+#include <string>
+#include <vector>
+
+#include "engine/learning/session.hpp"
+#include "ui/views/curves_view.hpp"
+#include "ui/views/outcome_view.hpp"
+#include "ui/views/reacher_view.hpp"
+#include "ui/views/table_tennis_view.hpp"
+
+namespace es::studio {
+
+ui::ReacherSceneData reacher_scene(const Snapshot& s);
+ui::TableTennisSceneData table_tennis_scene(const Snapshot& s);
+ui::OutcomeViewData outcome_data(const Snapshot& s);
+// Overlaid curves of several learners (one series each, no spread: one trial per learner).
+ui::CurvesData curves_data(const std::vector<std::shared_ptr<const Snapshot>>& learners);
+// The density view's part of the last update; none for REPS, MORE or before the first update.
+std::optional<ui::LastUpdate> last_update(const Snapshot& s);
+
+}  // namespace es::studio
