@@ -27,7 +27,8 @@ std::vector<Trace> traces(const std::string& task_name) {
   const Mat theta = task->initial_policy().sample(rng, kSamples);
   std::vector<Trace> out;
   for (Eigen::Index i = 0; i < theta.rows(); ++i) {
-    out.push_back(std::get<Trace>(task->rollout(theta.row(i).transpose(), static_cast<std::uint64_t>(i), true).trace));
+    out.push_back(std::any_cast<const Trace&>(
+        task->rollout(theta.row(i).transpose(), static_cast<std::uint64_t>(i), true).trace));
   }
   return out;
 }

@@ -45,8 +45,8 @@ void table_tennis_section(std::ostream& out, const BenchOptions& o, BenchFigures
   }
   for (Eigen::Index i = 0; i < thetas.rows(); ++i) {
     const Rollout r = task->rollout(thetas.row(i).transpose(), 0, true);
-    steps.push_back(static_cast<int>(std::lround(std::get<TableTennisTrace>(r.trace).ball_path.size() *
-                                                 std::get<TableTennisTrace>(r.trace).dt / opt.dt)));
+    steps.push_back(static_cast<int>(std::lround(std::any_cast<const TableTennisTrace&>(r.trace).ball_path.size() *
+                                                 std::any_cast<const TableTennisTrace&>(r.trace).dt / opt.dt)));
   }
   std::sort(steps.begin(), steps.end());
   const int median_steps = steps[steps.size() / 2];

@@ -10,6 +10,20 @@
 
 namespace es::app {
 
+namespace {
+// The benchmark's sections, as `--only NAME` selects them (one per task, and the renderer's).
+struct BenchSection {
+  std::string name;
+  void (*run)(std::ostream& out, const bench::BenchOptions& options, bench::BenchFigures& figures);
+};
+const std::vector<BenchSection>& bench_sections() {
+  static const std::vector<BenchSection> sections{{"reacher", bench::reacher_section},
+                                                  {"table-tennis", bench::table_tennis_section},
+                                                  {"render", bench::render_section}};
+  return sections;
+}
+}  // namespace
+
 void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Time rollouts, updates and iterations against the physics floor");
   auto options = std::make_shared<bench::BenchOptions>();
@@ -21,17 +35,18 @@ void add_bench_command(CLI::App& app) {
                   "threads for the parallel iteration timing (1.." + std::to_string(limits::kMaxThreads) + ")");
   cmd->add_option("--min-seconds", *min_seconds, "minimum time per measurement (0.001..600)");
   // An unknown section is an error, not a run that measures nothing.
-  cmd->add_option("--only", *only, "reacher | table-tennis | render")
-      ->check(CLI::IsMember({"reacher", "table-tennis", "render"}));
+  std::vector<std::string> names;
+  for (const auto& s : bench_sections()) names.push_back(s.name);
+  cmd->add_option("--only", *only, "one section: " + CLI::detail::join(names, " | "))->check(CLI::IsMember(names));
   cmd->add_option("--json", *json, "also write every figure to this JSON file (name -> value)");
   cmd->callback([options, only, threads, min_seconds, json] {
     options->threads = static_cast<int>(integer_flag("--threads", *threads, 1, limits::kMaxThreads));
     options->min_seconds = number_flag("--min-seconds", *min_seconds, 0.001, 600);
     if (!json->empty()) check_writable_file(*json, "--json");  // before minutes of measuring
     bench::BenchFigures figures;
-    if (only->empty() || *only == "reacher") bench::reacher_section(std::cout, *options, figures);
-    if (only->empty() || *only == "table-tennis") bench::table_tennis_section(std::cout, *options, figures);
-    if (only->empty() || *only == "render") bench::render_section(std::cout, *options, figures);
+    for (const auto& s : bench_sections()) {
+      if (only->empty() || s.name == *only) s.run(std::cout, *options, figures);
+    }
     if (!json->empty()) {
       nlohmann::ordered_json j;
       j["threads"] = options->threads;

@@ -8,13 +8,14 @@
 #include "ui/data/run_data.hpp"
 #include "ui/export/offscreen_renderer.hpp"
 #include "ui/export/view_export.hpp"
+#include "ui/scenes/scene_registry.hpp"
 
 namespace es::app {
 
 void add_export_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Render one view of a run directory to a PNG file (no display needed)");
   struct Options {
-    std::string run, view = "reacher", size = "1280x720", out;
+    std::string run, view, size = "1280x720", out;
     int iteration = -1, trial = 0;
     bool frames = false;
     std::string gl = ui::default_headless_backend();
@@ -23,7 +24,7 @@ void add_export_command(CLI::App& app) {
   cmd->add_option("--gl", o->gl, "headless OpenGL: auto (OSMesa, else EGL) | osmesa | egl (default: $ES_GL or auto)")
       ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
   cmd->add_option("--run", o->run, "run directory written by `empowered run`")->required();
-  cmd->add_option("--view", o->view, "reacher | table-tennis | table-top | outcomes | curves")->capture_default_str();
+  cmd->add_option("--view", o->view, ui::view_names() + " (default: the run's task's first view)");
   cmd->add_option("--iteration", o->iteration,
                   "iteration to show: the last (default) or one `run --keep-last/--record-every` kept");
   cmd->add_option("--trial", o->trial, "trial whose samples to show")->capture_default_str();
@@ -35,7 +36,7 @@ void add_export_command(CLI::App& app) {
   cmd->callback([o] {
     // Validate the cheap inputs before creating a GL context.
     ui::ExportRequest r;
-    r.view = ui::parse_view(o->view);
+    if (!o->view.empty()) r.view = ui::parse_view(o->view);
     std::tie(r.width, r.height) = ui::parse_size(o->size);
     r.trial = o->trial;
     r.iteration = o->iteration;
@@ -46,6 +47,7 @@ void add_export_command(CLI::App& app) {
       check_writable_file(o->out, "--out");
     }
     const ui::RunData run = ui::load_run(o->run);
+    if (o->view.empty()) r.view = o->view = ui::default_view(run.task);
     ui::OffscreenRenderer renderer(4, o->gl);
     if (o->frames) {
       const std::vector<int> drawn = ui::export_frames(renderer, run, r, o->out);

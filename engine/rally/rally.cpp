@@ -17,7 +17,7 @@ constexpr std::uint64_t kRallySeedOffset = 1ull << 32;
 ReturnResult simulate_return(const TableTennisTask& task, const Vec& theta, std::uint64_t seed) {
   const Rollout r = task.rollout(theta, seed, true);
   ReturnResult out;
-  const auto* trace = std::get_if<TableTennisTrace>(&r.trace);
+  const auto* trace = trace_as<TableTennisTrace>(r);
   if (!r.valid || !trace) return out;
   out.hit = trace->hit;
   out.landed = trace->landed;

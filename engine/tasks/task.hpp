@@ -1,22 +1,23 @@
 #pragma once
 // A task maps policy parameters theta to a rollout: a reward, one outcome per outcome space,
 // and (on request) a trace that the renderer can draw without knowing the physics engine.
+#include <any>
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "engine/core/types.hpp"
 #include "engine/policy/gaussian.hpp"
 #include "engine/tasks/outcome_space.hpp"
-#include "engine/tasks/reacher/reacher_trace.hpp"
-#include "engine/tasks/table_tennis/table_tennis_trace.hpp"
 
 namespace es {
 
-using RolloutTrace = std::variant<std::monostate, ReacherTrace, TableTennisTrace>;
+// The trace's type is the task's own (ReacherTrace, TableTennisTrace, ...): plain geometry that
+// only the task and its pictures (ui/scenes/) know, so adding a task touches no list of them here.
+// Empty when the rollout was asked for none.
+using RolloutTrace = std::any;
 
 struct Rollout {
   double reward = 0.0;
@@ -28,6 +29,12 @@ struct Rollout {
   std::string warning;
   RolloutTrace trace;
 };
+
+// The rollout's trace as a T; null when it has none or one of another task.
+template <class T>
+const T* trace_as(const Rollout& r) {
+  return std::any_cast<T>(&r.trace);
+}
 
 class Task {
  public:

@@ -41,7 +41,7 @@ TEST(Reacher, RewardAndOutcomeForAKnownJointTrajectory) {
   const double d2 = (fk[5] - Eigen::Vector2d(4.5, 0.0)).squaredNorm();
   EXPECT_NEAR(r.reward, -1e5 * d2 - 0.7 * action, 1e-3 * (1e5 * d2 + 0.7 * action));
 
-  const auto& trace = std::get<ReacherTrace>(r.trace);
+  const auto& trace = std::any_cast<const ReacherTrace&>(r.trace);
   ASSERT_EQ(trace.joints.size(), 101u);
   EXPECT_NEAR(trace.joints.front()[5].y(), 5.0, 1e-6);  // starts straight up
   EXPECT_NEAR(trace.joints.front()[5].x(), 0.0, 1e-6);
@@ -79,7 +79,7 @@ TEST(Reacher, ObstacleContactCostsAPenalty) {
   const Vec theta = goal_only(free_task, goal);
   const Rollout a = free_task.rollout(theta, 0, false), b = blocked.rollout(theta, 0, true);
   EXPECT_LT(b.reward, a.reward - 1e3);
-  EXPECT_FALSE(std::get<ReacherTrace>(b.trace).contact_steps.empty());
+  EXPECT_FALSE(std::any_cast<const ReacherTrace&>(b.trace).contact_steps.empty());
 }
 
 TEST(Reacher, ZoneOutcomeIsTheGridCellOfTheMiddleJoint) {

@@ -46,7 +46,7 @@ TEST(TableTennisTask, InitialPolicyIsCentredOnTheImitation) {
 TEST(TableTennisTask, ImitatedStrokeReturnsTheBallOntoTheTable) {
   const Rollout r = task().rollout(task().imitated_theta(), 0, true);
   ASSERT_TRUE(r.valid) << r.warning;
-  const auto& trace = std::get<TableTennisTrace>(r.trace);
+  const auto& trace = std::any_cast<const TableTennisTrace&>(r.trace);
   EXPECT_TRUE(trace.hit);
   EXPECT_TRUE(trace.landed);
   EXPECT_LT(r.outcomes[2][0], kZoneNet);
@@ -79,8 +79,8 @@ TEST(TableTennisTask, SharedServeFlightMatchesAFullSimulation) {
   const Vec theta = task().imitated_theta();
   const Rollout shared = task().rollout(theta, 0, true), simulated = full.rollout(theta, 0, true);
   EXPECT_LT((shared.outcomes[0] - simulated.outcomes[0]).norm(), 1e-3);
-  EXPECT_EQ(std::get<TableTennisTrace>(shared.trace).ball_path.size(),
-            std::get<TableTennisTrace>(simulated.trace).ball_path.size());
+  EXPECT_EQ(std::any_cast<const TableTennisTrace&>(shared.trace).ball_path.size(),
+            std::any_cast<const TableTennisTrace&>(simulated.trace).ball_path.size());
 }
 
 TEST(TableTennisTask, BrokenParametersGiveAFinitePenalty) {
@@ -98,7 +98,7 @@ TEST(TableTennisTask, MissingTheBallScoresMinusTheClosestApproach) {
   theta[1] += 0.5;  // base shifted 0.5 m sideways
   const Rollout r = task().rollout(theta, 0, true);
   ASSERT_TRUE(r.valid);
-  EXPECT_FALSE(std::get<TableTennisTrace>(r.trace).hit);
+  EXPECT_FALSE(std::any_cast<const TableTennisTrace&>(r.trace).hit);
   EXPECT_LT(r.reward, 0.0);
   EXPECT_GT(r.reward, -1.0);
   EXPECT_EQ(r.outcomes[2][0], kZoneOut);

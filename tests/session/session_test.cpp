@@ -11,6 +11,7 @@
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
+#include "engine/tasks/reacher/reacher_trace.hpp"
 #include "engine/tasks/task_registry.hpp"
 
 namespace es {
@@ -33,7 +34,7 @@ TEST(Session, RunsIterationsInTheBackgroundAndPublishesSnapshots) {
   ASSERT_TRUE(snap->last.has_value());
   EXPECT_EQ(snap->history.size(), static_cast<std::size_t>(snap->iteration));
   EXPECT_EQ(snap->last->rollouts.size(), 12u);
-  EXPECT_TRUE(std::holds_alternative<ReacherTrace>(snap->last->rollouts[0].trace));
+  EXPECT_NE(trace_as<ReacherTrace>(snap->last->rollouts[0]), nullptr);
 }
 
 TEST(Session, CommandsApplyBetweenIterations) {

@@ -40,9 +40,9 @@ TEST(AppSkills, ClickingAnOutcomePicksAndReplaysASkill) {
   const PickedSkill& p = *h.state().skills.picked();
   ASSERT_EQ(p.result.requested.size(), 2);
   EXPECT_TRUE(p.result.achieved.allFinite());
-  EXPECT_TRUE(std::holds_alternative<ReacherTrace>(p.rollout.trace));
+  EXPECT_NE(trace_as<ReacherTrace>(p.rollout), nullptr);
   // The rollout the scene replays is the one that was measured.
-  const auto& trace = std::get<ReacherTrace>(p.rollout.trace);
+  const auto& trace = std::any_cast<const ReacherTrace&>(p.rollout.trace);
   EXPECT_FALSE(trace.joints.empty());
   h.frame(2);
   h.at("library_size");  // the tab is in front

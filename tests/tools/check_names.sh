@@ -5,9 +5,8 @@
 #
 # Allowed: the registration files themselves; tests and benchmarks (they measure named
 # algorithms and tasks on purpose); view names of `export --view` and `bench --only` sections,
-# which are names of views and benchmark sections, not of tasks. Task-name comparisons still in
-# the UI until its scene registry lands are listed in ALLOWED_TASK below, each one to go: a new
-# one fails this check.
+# which are names of views and benchmark sections, not of tasks. A task's pictures ask the scene
+# registries (ui/scenes/scene_registry.hpp, ui/studio/scenes/live_scene.hpp).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 status=0
@@ -23,23 +22,19 @@ if [[ -n "$hits" ]]; then
 fi
 
 tasks='reacher|table-tennis'
-ALLOWED_TASK=(
-  'ui/studio/scene_panel.cpp:.*const bool reacher = s.config.task == "reacher"'
-  'ui/studio/file_actions.cpp:.*config.task == "reacher"'
-  'ui/export/figures.cpp:.*r.task == "reacher"'
-  'ui/export/figures.cpp:.*r.task == "table-tennis"'
-  'ui/export/view_export.cpp:.*name == "reacher"'
-  'ui/export/view_export.cpp:.*name == "table-tennis"'
-  'app/commands/bench_command.cpp:.*\*only == "reacher"'
-  'app/commands/bench_command.cpp:.*\*only == "table-tennis"'
-)
 hits=$(grep -rnE "[=!]= *\"($tasks)\"|\"($tasks)\" *[=!]=" --include=*.cpp --include=*.hpp engine ui app |
   grep -vE '^engine/tasks/')
-for allowed in "${ALLOWED_TASK[@]}"; do hits=$(echo "$hits" | grep -vE "$allowed"); done
 if [[ -n "$hits" ]]; then
   echo "task names compared outside their registration (ask the task registry or the task instead):"
   echo "$hits"
   status=1
 fi
-[[ $status -eq 0 ]] && echo "no algorithm or task name compared outside its registration (${#ALLOWED_TASK[@]} listed task checks left)"
+# The UI does not even spell a task's name outside the files that register the task's pictures.
+hits=$(grep -rnE "\"($tasks)\"" --include=*.cpp --include=*.hpp ui | grep -vE '^ui/(studio/)?scenes/')
+if [[ -n "$hits" ]]; then
+  echo "task names in the UI outside its scene registries (ui/scenes/, ui/studio/scenes/):"
+  echo "$hits"
+  status=1
+fi
+[[ $status -eq 0 ]] && echo "no algorithm or task name compared outside its registration"
 exit $status

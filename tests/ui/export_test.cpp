@@ -20,6 +20,7 @@
 #include "ui/export/figures.hpp"
 #include "ui/export/png.hpp"
 #include "ui/export/view_export.hpp"
+#include "ui/scenes/reacher_pictures.hpp"
 
 namespace es::ui {
 namespace {
@@ -146,9 +147,9 @@ TEST(Export, ClearErrors) {
   EXPECT_EQ(parse_size("1280x720"), std::make_pair(1280, 720));
   const RunData run = load_run(tiny_run("reacher", "reps"));
   ExportRequest r;
-  r.view = ViewKind::kTableTennis;
+  r.view = "table-tennis";
   EXPECT_THROW(build_view(run, r), InputError);  // a reacher run has no table tennis traces
-  r.view = ViewKind::kReacher;
+  r.view = "reacher";
   r.trial = 7;
   EXPECT_THROW(build_view(run, r), InputError);
   r.trial = 0;
@@ -228,7 +229,7 @@ TEST(Export, FramesOfEveryKeptIteration) {
   EXPECT_EQ(run.sample_iterations(0), (std::vector<int>{0, 3, 6}));
 
   ExportRequest r;
-  r.view = ViewKind::kReacher;
+  r.view = "reacher";
   r.width = 320;
   r.height = 200;
   const fs::path out = fs::path(ES_TEST_OUTPUT_DIR) / "frames";
@@ -249,7 +250,7 @@ TEST(Export, FramesOfEveryKeptIteration) {
 
   r.iteration = 4;
   EXPECT_THROW(build_view(run, r), InputError);
-  r.view = ViewKind::kCurves;
+  r.view = "curves";
   r.iteration = -1;
   EXPECT_THROW(export_frames(testing::renderer(), run, r, out), InputError);
 }

@@ -35,38 +35,6 @@ std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sam
   return mix_seed(mix_seed(trial_seed, static_cast<std::uint64_t>(iteration)), static_cast<std::uint64_t>(sample));
 }
 
-namespace {
-template <class Trace>
-std::vector<Trace> simulate(const TrialSamples& ts, const RunData& run, const char* view) {
-  const auto task = task_for_run(run);
-  std::vector<Trace> traces;
-  for (Eigen::Index i = 0; i < ts.theta.rows(); ++i) {
-    const Rollout r = task->rollout(ts.theta.row(i).transpose(),
-                                    rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);
-    const Trace* t = std::get_if<Trace>(&r.trace);
-    if (!t) throw InputError(std::string("the ") + view + " view does not fit task '" + run.task + "'");
-    traces.push_back(*t);
-  }
-  return traces;
-}
-}  // namespace
-
-ReacherSceneData reacher_scene(const RunData& run, int trial, int iteration) {
-  const TrialSamples& ts = trial_samples(run, trial, iteration);
-  ReacherSceneData d;
-  d.samples = simulate<ReacherTrace>(ts, run, "reacher");
-  d.title = run.label() + ": final arm configurations, iteration " + std::to_string(ts.iteration);
-  return d;
-}
-
-TableTennisSceneData table_tennis_scene(const RunData& run, int trial, int iteration) {
-  const TrialSamples& ts = trial_samples(run, trial, iteration);
-  TableTennisSceneData d;
-  d.samples = simulate<TableTennisTrace>(ts, run, "table-tennis");
-  d.title = run.label() + ": ball paths, iteration " + std::to_string(ts.iteration);
-  return d;
-}
-
 OutcomeViewData outcome_data(const RunData& run, int trial, int iteration) {
   const TrialSamples& ts = trial_samples(run, trial, iteration);
   const auto task = task_for_run(run);

@@ -4,12 +4,13 @@
 // trajectories). Throws es::InputError for a trial that does not exist or a view that does not
 // fit the run's task.
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "engine/core/error.hpp"
 #include "engine/tasks/task.hpp"
 #include "ui/data/run_data.hpp"
 #include "ui/views/outcome_view.hpp"
-#include "ui/views/reacher_view.hpp"
-#include "ui/views/table_tennis_view.hpp"
 
 namespace es::ui {
 
@@ -21,8 +22,24 @@ const TrialSamples& trial_samples(const RunData& run, int trial, int iteration =
 // mix_seed(mix_seed(mix_seed(seed, trial), iteration), i)), so noisy tasks replay exactly.
 std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sample);
 
-ReacherSceneData reacher_scene(const RunData& run, int trial, int iteration = -1);
-TableTennisSceneData table_tennis_scene(const RunData& run, int trial, int iteration = -1);
 OutcomeViewData outcome_data(const RunData& run, int trial, int iteration = -1);
+
+// The samples of `trial` at `iteration` simulated again, as traces of the run's task's type
+// (each task's pictures in ui/scenes/ ask for their own); InputError when the run's task gives
+// another kind of trace (the `view` does not fit it).
+template <class Trace>
+std::vector<Trace> simulate_traces(const RunData& run, int trial, int iteration, const std::string& view) {
+  const TrialSamples& ts = trial_samples(run, trial, iteration);
+  const auto task = task_for_run(run);
+  std::vector<Trace> traces;
+  for (Eigen::Index i = 0; i < ts.theta.rows(); ++i) {
+    const Rollout r = task->rollout(ts.theta.row(i).transpose(),
+                                    rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);
+    const Trace* t = trace_as<Trace>(r);
+    if (!t) throw InputError("the " + view + " view does not fit task '" + run.task + "'");
+    traces.push_back(*t);
+  }
+  return traces;
+}
 
 }  // namespace es::ui

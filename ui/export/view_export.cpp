@@ -10,21 +10,22 @@
 #include "engine/core/error.hpp"
 #include "ui/data/scenes.hpp"
 #include "ui/export/png.hpp"
+#include "ui/scenes/scene_registry.hpp"
 #include "ui/views/curves_view.hpp"
 #include "ui/views/outcome_view.hpp"
-#include "ui/views/reacher_view.hpp"
-#include "ui/views/table_tennis_view.hpp"
-#include "ui/views/table_top_view.hpp"
 
 namespace es::ui {
 
-ViewKind parse_view(const std::string& name) {
-  if (name == "reacher") return ViewKind::kReacher;
-  if (name == "table-tennis") return ViewKind::kTableTennis;
-  if (name == "table-top") return ViewKind::kTableTop;
-  if (name == "outcomes") return ViewKind::kOutcomes;
-  if (name == "curves") return ViewKind::kCurves;
-  throw InputError("unknown view '" + name + "' (valid: reacher, table-tennis, table-top, outcomes, curves)");
+std::string parse_view(const std::string& name) {
+  for (const auto& n : shared_view_names()) {
+    if (n == name) return name;
+  }
+  for (const TaskPictures& p : scene_registry()) {
+    for (const TaskView& v : p.views) {
+      if (v.name == name) return name;
+    }
+  }
+  throw InputError("unknown view '" + name + "' (valid: " + view_names() + ")");
 }
 
 std::pair<int, int> parse_size(const std::string& text, int min_width, int min_height) {
@@ -46,40 +47,34 @@ std::pair<int, int> parse_size(const std::string& text, int min_width, int min_h
   return {static_cast<int>(w), static_cast<int>(h)};
 }
 
+namespace {
+// The run's task's view called `name`; InputError when it is another task's view.
+const TaskView& task_view(const RunData& run, const std::string& name) {
+  if (const TaskPictures* p = find_pictures(run.task)) {
+    for (const TaskView& v : p->views) {
+      if (v.name == name) return v;
+    }
+  }
+  (void)parse_view(name);  // an unknown name gets the list of them
+  throw InputError("the " + name + " view does not fit task '" + run.task + "'");
+}
+}  // namespace
+
 DrawList build_view(const RunData& run, const ExportRequest& r) {
-  if (r.view != ViewKind::kCurves) (void)trial_samples(run, r.trial, r.iteration);  // before any work
+  const bool curves = r.view == "curves";
+  if (!curves) (void)trial_samples(run, r.trial, r.iteration);  // before any work
   const Rect frame{0, 0, static_cast<float>(r.width), static_cast<float>(r.height)};
   DrawList dl;
-  switch (r.view) {
-    case ViewKind::kReacher: {
-      const ReacherSceneData d = reacher_scene(run, r.trial, r.iteration);
-      ReacherView::draw(dl, d, ReacherView::default_camera(d, frame), frame);
-      break;
-    }
-    case ViewKind::kTableTennis: {
-      const TableTennisSceneData d = table_tennis_scene(run, r.trial, r.iteration);
-      TableTennisView::draw(dl, d, TableTennisView::default_camera(frame), frame);
-      break;
-    }
-    case ViewKind::kTableTop: {
-      TableTennisSceneData d = table_tennis_scene(run, r.trial, r.iteration);
-      d.title = run.label() + ": landing points, iteration " +
-                std::to_string(trial_samples(run, r.trial, r.iteration).iteration);
-      TableTopView::draw(dl, d, TableTopView::default_camera(d, frame), frame);
-      break;
-    }
-    case ViewKind::kOutcomes: {
-      const OutcomeViewData d = outcome_data(run, r.trial, r.iteration);
-      OutcomeView::draw(dl, d, OutcomeView::default_camera(d, frame), frame);
-      break;
-    }
-    case ViewKind::kCurves: {
-      CurvesData d = curves_from_runs({&run});
-      d.title = run.label() + ": learning curves (" + run.task + ")";
-      d.marker_iteration = r.iteration;
-      CurvesView::draw(dl, d, frame);
-      break;
-    }
+  if (curves) {
+    CurvesData d = curves_from_runs({&run});
+    d.title = run.label() + ": learning curves (" + run.task + ")";
+    d.marker_iteration = r.iteration;
+    CurvesView::draw(dl, d, frame);
+  } else if (r.view == "outcomes") {
+    const OutcomeViewData d = outcome_data(run, r.trial, r.iteration);
+    OutcomeView::draw(dl, d, OutcomeView::default_camera(d, frame), frame);
+  } else {
+    task_view(run, r.view).draw(dl, run, r.trial, r.iteration, frame);
   }
   return dl;
 }
@@ -92,7 +87,7 @@ void export_view(OffscreenRenderer& renderer, const RunData& run, const ExportRe
 
 std::vector<int> export_frames(OffscreenRenderer& renderer, const RunData& run, const ExportRequest& request,
                                const std::filesystem::path& out_dir) {
-  if (request.view == ViewKind::kCurves) {
+  if (request.view == "curves") {
     throw InputError("--frames draws the samples of each kept iteration; the curves view has none (use --iteration)");
   }
   const std::vector<int> iterations = run.sample_iterations(request.trial);

@@ -12,17 +12,16 @@
 
 namespace es::ui {
 
-enum class ViewKind { kReacher, kTableTennis, kTableTop, kOutcomes, kCurves };
-
-// "reacher", "table-tennis", "table-top", "outcomes", "curves"; es::InputError lists them.
-ViewKind parse_view(const std::string& name);
+// A view's name as `export --view` takes it: one of a task's views (ui/scenes/scene_registry.hpp)
+// or a shared one ("outcomes", "curves"); returns it, or es::InputError listing the valid names.
+std::string parse_view(const std::string& name);
 // "1280x720", strictly (decimal digits, nothing else, no wrapping: 4294967312x720 is refused, not
 // 16x720), each side in [min, limits::kMaxImageSide]; es::InputError for anything else.
 std::pair<int, int> parse_size(const std::string& text, int min_width = limits::kMinExportSide,
                                int min_height = limits::kMinExportSide);
 
 struct ExportRequest {
-  ViewKind view = ViewKind::kReacher;
+  std::string view = "outcomes";
   int trial = 0;
   int iteration = -1;  // -1: the last (the only one a run directory keeps samples of)
   int width = 1280, height = 720;

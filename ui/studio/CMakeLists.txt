@@ -5,7 +5,7 @@
 #   es_studio_glfw the window: GLFW + ImGui's GLFW backend (compiled from Debian's sources)
 find_package(glfw3 REQUIRED)
 
-file(GLOB APP_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB APP_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.cpp)
 list(FILTER APP_UI_SOURCES EXCLUDE REGEX "/glfw_[^/]*\\.cpp$")
 add_library(es_studio STATIC ${APP_UI_SOURCES})
 target_include_directories(es_studio PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include "engine/learning/experiment.hpp"
 #include "ui/export/png.hpp"
 #include "ui/studio/run_export.hpp"
+#include "ui/studio/scenes/live_scene.hpp"
 
 namespace es::studio {
 
@@ -76,8 +77,8 @@ void export_run(AppState& st) {
 
 void screenshot_viewport(AppState& st) {
   attempt(st, "viewport screenshot", [&] {
-    const bool reacher = st.frame_snapshot && st.frame_snapshot->config.task == "reacher";
-    const ViewCanvas& scene = reacher ? st.scene : st.scene_3d;
+    if (!st.frame_snapshot) throw std::runtime_error("no learner to show yet");
+    const ViewCanvas& scene = st.*live_scene(st.frame_snapshot->config.task).canvas;
     if (!scene.ready()) throw std::runtime_error("the scene has not been drawn yet");
     std::filesystem::create_directories(st.settings.output_dir);
     const auto path = next_output_file(st, "viewport");

@@ -4,32 +4,6 @@
 
 namespace es::studio {
 
-namespace {
-template <class Trace>
-std::vector<Trace> traces(const Snapshot& s) {
-  std::vector<Trace> out;
-  if (!s.last) return out;
-  for (const Rollout& r : s.last->rollouts) {
-    if (const Trace* t = std::get_if<Trace>(&r.trace)) out.push_back(*t);
-  }
-  return out;
-}
-}  // namespace
-
-ui::ReacherSceneData reacher_scene(const Snapshot& s) {
-  ui::ReacherSceneData d;
-  d.samples = traces<ReacherTrace>(s);
-  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
-  return d;
-}
-
-ui::TableTennisSceneData table_tennis_scene(const Snapshot& s) {
-  ui::TableTennisSceneData d;
-  d.samples = traces<TableTennisTrace>(s);
-  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
-  return d;
-}
-
 std::optional<ui::LastUpdate> last_update(const Snapshot& s) {
   if (!s.last) return std::nullopt;
   const UpdateReport& r = s.last->report;

@@ -7,13 +7,20 @@
 #include "engine/learning/session.hpp"
 #include "ui/views/curves_view.hpp"
 #include "ui/views/outcome_view.hpp"
-#include "ui/views/reacher_view.hpp"
-#include "ui/views/table_tennis_view.hpp"
 
 namespace es::studio {
 
-ui::ReacherSceneData reacher_scene(const Snapshot& s);
-ui::TableTennisSceneData table_tennis_scene(const Snapshot& s);
+// The last iteration's rollouts' traces of the task's type (each task's live scene in
+// ui/studio/scenes/ asks for its own); empty before the first iteration.
+template <class Trace>
+std::vector<Trace> snapshot_traces(const Snapshot& s) {
+  std::vector<Trace> out;
+  if (!s.last) return out;
+  for (const Rollout& r : s.last->rollouts) {
+    if (const Trace* t = trace_as<Trace>(r)) out.push_back(*t);
+  }
+  return out;
+}
 ui::OutcomeViewData outcome_data(const Snapshot& s);
 // Overlaid curves of several learners (one series each, no spread: one trial per learner).
 ui::CurvesData curves_data(const std::vector<std::shared_ptr<const Snapshot>>& learners);

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/dmp/dmp.hpp"
+#include "engine/tasks/reacher/reacher_trace.hpp"
 #include "engine/tasks/task.hpp"
 
 namespace es {

@@ -21,6 +21,7 @@
 #include "engine/tasks/table_tennis/landing.hpp"
 #include "engine/tasks/table_tennis/robot_arm.hpp"
 #include "engine/tasks/table_tennis/table_tennis_options.hpp"
+#include "engine/tasks/table_tennis/table_tennis_trace.hpp"
 #include "engine/tasks/task.hpp"
 
 namespace es {
