@@ -1,6 +1,7 @@
 #include "engine/tasks/task_registry.hpp"
 
 #include "engine/core/error.hpp"
+#include "engine/tasks/puck/puck_registration.hpp"
 #include "engine/tasks/reacher/reacher_registration.hpp"
 #include "engine/tasks/table_tennis/table_tennis_registration.hpp"
 
@@ -17,6 +18,7 @@ const std::vector<TaskEntry>& task_registry() {
     std::vector<TaskEntry> e;
     register_reacher(e);
     register_table_tennis(e);
+    register_puck(e);
     return e;
   }();
   return entries;

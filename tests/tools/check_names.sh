@@ -21,7 +21,7 @@ if [[ -n "$hits" ]]; then
   status=1
 fi
 
-tasks='reacher|table-tennis'
+tasks='reacher|table-tennis|puck'
 hits=$(grep -rnE "[=!]= *\"($tasks)\"|\"($tasks)\" *[=!]=" --include=*.cpp --include=*.hpp engine ui app |
   grep -vE '^engine/tasks/')
 if [[ -n "$hits" ]]; then
