@@ -138,28 +138,36 @@ void add_table_command(CLI::App& app) {
     // Rewards of order ten (table tennis) need more digits than rewards of order thousands.
     auto reward_digits = [](double x) { return std::abs(x) < 100 ? 2 : 1; };
     const std::string reward_header = "avg. reward";
-    md << "| row | policy entropy | (paper) | outcome entropy | (paper) | " << reward_header
-       << " | (paper) | outcome area | area / REPS |\n";
-    md << "|---|---|---|---|---|---|---|---|---|\n";
+    // A table of a task without a paper table (e.g. the puck) has no "paper" in any row: its
+    // table has no (paper) columns rather than three columns of dashes.
+    bool any_paper = false;
+    for (const auto& r : rows) any_paper = any_paper || (r.paper.is_object() && !r.paper.empty());
+    const std::string paper_col = any_paper ? " (paper) |" : "";
+    const std::string paper_rule = any_paper ? "---|" : "";
+    md << "| row | policy entropy |" << paper_col << " outcome entropy |" << paper_col << " " << reward_header << " |"
+       << paper_col << " outcome area | area / REPS |\n";
+    md << "|---|---|" << paper_rule << "---|" << paper_rule << "---|" << paper_rule << "---|---|\n";
     nlohmann::json tj = {{"title", title}, {"preset", *preset}, {"rows", nlohmann::json::array()}};
     const double wall = results.front().wall_seconds;  // the batch's
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const auto& r = results[i];
       auto paper = [&](const char* k, int digits) {
+        if (!any_paper) return std::string();
         const PaperCell c = paper_cell(rows[i].paper, k);
-        return c.present ? fmt(c.mean, c.std, digits >= 0 ? digits : reward_digits(c.mean)) : std::string("–");
+        return " " + (c.present ? fmt(c.mean, c.std, digits >= 0 ? digits : reward_digits(c.mean)) : std::string("–")) +
+               " |";
       };
       const double ratio = reps_area > 0 ? r.outcome_area_geomean / reps_area : std::nan("");
       char area[64], ratio_s[64];
       std::snprintf(area, sizeof area, "%.3g", r.outcome_area_geomean);
       std::snprintf(ratio_s, sizeof ratio_s, "%.3g", ratio);
-      md << "| " << rows[i].label << " | " << fmt(r.policy_entropy.mean, r.policy_entropy.std, 2) << " | "
-         << paper("policy_entropy", 2) << " | " << fmt(r.outcome_entropy.mean, r.outcome_entropy.std, 3) << " | "
-         << paper("outcome_entropy", 3) << " | " << fmt(r.reward.mean, r.reward.std, reward_digits(r.reward.mean))
-         << " | " << paper("reward", -1) << " | " << area << " | " << ratio_s << " |\n";
+      md << "| " << rows[i].label << " | " << fmt(r.policy_entropy.mean, r.policy_entropy.std, 2) << " |"
+         << paper("policy_entropy", 2) << " " << fmt(r.outcome_entropy.mean, r.outcome_entropy.std, 3) << " |"
+         << paper("outcome_entropy", 3) << " " << fmt(r.reward.mean, r.reward.std, reward_digits(r.reward.mean)) << " |"
+         << paper("reward", -1) << " " << area << " | " << ratio_s << " |\n";
       nlohmann::json row = summary_json(r);
       row["label"] = rows[i].label;
-      row["paper"] = rows[i].paper;
+      if (!rows[i].paper.is_null()) row["paper"] = rows[i].paper;
       row["area_ratio_to_reps"] = std::isfinite(ratio) ? nlohmann::json(ratio) : nlohmann::json();
       tj["rows"].push_back(row);
     }
