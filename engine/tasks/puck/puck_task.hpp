@@ -16,10 +16,15 @@
 //
 // Table friction: Box2D's friction acts only between touching fixtures, and a table seen from
 // above presses nothing onto the puck, so the table's drag is Box2D's linear damping c of the puck
-// (dv/dt = -c v: a puck struck at v0 slides v0 / c metres). c = 1.5 1/s lets the strikes the arm
-// can make (puck speeds of about 2-6 m/s) stop between the puck's start and the far wall, and a
-// puck at 4 m/s falls below the stop speed of 0.01 m/s within ln(400) / 1.5 = 4 s, inside the
-// slide's limit of 6 s.
+// (dv/dt = -c v: a puck struck at v0 slides v0 / c metres; Box2D applies v /= 1 + c h per step).
+// A linear drag, not Coulomb friction (constant deceleration), but what Box2D offers, and it makes
+// the slide a smooth function of the strike. c = 3 1/s: the strikes the arm makes (puck speeds up
+// to about 8 m/s; the initial mean policy's 7 m/s slides to x = 3.6) stop on the table, the goal
+// (x in [2.4, 3.0]) takes strikes of 3.5-5.3 m/s, and a puck at 8 m/s falls below the stop speed
+// of 0.01 m/s within ln(800) / 3 = 2.2 s, well inside the slide's limit of 6 s.
+//
+// The initial policy (goal std 0.2 rad, weight std 20) hits the puck in 79% of its samples and
+// puts it in the goal in 4% (500 samples, seed 1).
 #include <nlohmann/json.hpp>
 
 #include "engine/dmp/dmp.hpp"
@@ -47,9 +52,15 @@ struct PuckOptions {
   Eigen::Vector2d goal_lo{2.4, -0.75}, goal_hi{3.0, 0.75};       // goal rectangle, thirds along y
   double distance_cost = 1e3;                                    // per m^2
   double action_cost = 0.05;                                     // per (rad/s^2)^2 s
-  // Reward units per unit of the paper's beta (Task::beta_unit), measured on the preset
-  // assets/presets/puck_table.json (final-position, epsilon 0.5, 3 trials x 40 iterations x 50
-  // samples, seed 1): see the README's "beta's units" for the numbers that fixed it.
+  // Reward units per unit of the paper's beta (Task::beta_unit): the learner maximises
+  // J + beta * beta_unit * H_O. There is no paper table for this task, so it is picked for a
+  // visible trade-off at the paper's betas 100, 1000, 10000, measured with
+  // assets/presets/puck_table.json (final-position, epsilon 0.5, 3 trials x 60 iterations x 50
+  // samples, seed 1; REPS: outcome entropy -12.8 nats, reward -102 +- 37):
+  //   1e-2: entropies -2.6, -0.57, 0.19 nats at rewards -92, -150, -239 (beta 10000 covers the
+  //         goal: outcome area 0.78 m^2 against the goal's 0.9)
+  //   1e-1: -0.57, 0.19, 1.34 at -150, -239, -537 (beta 10000 spreads past the goal, 2.0 m^2)
+  //   1e-3: beta 100 gives -5.4 nats at -86 (1e-2's beta 10): hardly more diverse than REPS.
   double beta_unit = 1e-2;
   // Initial search distribution: independent Gaussians around these means.
   Vec initial_goal;  // default: all zero (arm stretched along +x, through the puck)
