@@ -43,14 +43,15 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
       o.min_seconds);
   ui::Image img;
   const double readback = seconds_per_call([&] { img = r.read_back(); }, o.min_seconds);
-  const double encode = seconds_per_call([&] { (void)ui::encode_png(img); }, o.min_seconds);
+  std::size_t png_bytes = 0;
+  const double encode = seconds_per_call([&] { png_bytes = ui::encode_png(img).size(); }, o.min_seconds);
   const double exported = frame + readback + encode;
-  char buf[256];
+  char buf[320];
   std::snprintf(buf, sizeof buf,
                 "render %-13s %4dx%d, %d samples: %7.2f ms/frame = %6.1f fps; readback %.2f ms + PNG %.1f ms "
-                "= %.0f%% of an exported frame (%.1f ms)\n",
-                scene, kW, kH, kSamples, 1e3 * frame, 1.0 / frame, 1e3 * readback, 1e3 * encode,
-                100.0 * (readback + encode) / exported, 1e3 * exported);
+                "(%.0f kB) = %.0f%% of an exported frame (%.1f ms, %.2fx the render)\n",
+                scene, kW, kH, kSamples, 1e3 * frame, 1.0 / frame, 1e3 * readback, 1e3 * encode, png_bytes / 1e3,
+                100.0 * (readback + encode) / exported, 1e3 * exported, exported / frame);
   out << buf;
   std::string name(scene);
   std::replace(name.begin(), name.end(), '-', '_');
@@ -59,6 +60,8 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
   f.add("render.readback_ms." + name, 1e3 * readback);
   f.add("render.png_ms." + name, 1e3 * encode);
   f.add("render.export_share." + name, (readback + encode) / exported);
+  f.add("render.export_ratio." + name, exported / frame);
+  f.add("render.png_kb." + name, png_bytes / 1e3);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // figure set; and the errors the export command reports. No goldens here (the numbers belong
 // to the learning code), only that each view draws something and files appear whole.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -207,6 +208,61 @@ TEST(Export, PngEncodingIsLosslessOnNoiseAndOddSizes) {
     EXPECT_EQ(back.width, w);
     EXPECT_EQ(back.height, h);
     EXPECT_EQ(back.rgba, img.rgba) << w << "x" << h;
+  }
+}
+
+// The scanlines in a PNG's IDAT chunks, inflated by zlib (which checks the stream's Adler-32, as
+// libpng does; stb_image does not); empty if zlib refuses them.
+std::string inflated_idat(const std::string& png) {
+  std::string idat;
+  for (std::size_t at = 8; at + 12 <= png.size();) {
+    const auto byte = [&](std::size_t i) { return static_cast<std::uint32_t>(static_cast<unsigned char>(png[i])); };
+    const std::uint32_t n = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    if (png.compare(at + 4, 4, "IDAT") == 0) idat += png.substr(at + 8, n);
+    at += 12 + n;
+  }
+  std::string raw(64 << 20, '\0');
+  uLongf size = raw.size();
+  if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &size, reinterpret_cast<const Bytef*>(idat.data()),
+                 idat.size()) != Z_OK) {
+    return {};
+  }
+  raw.resize(size);
+  return raw;
+}
+
+// Frames large enough to be deflated in strips on several threads (the strips' streams joined,
+// their Adler-32s combined), opaque (written as RGB) and with one translucent pixel in the last
+// row (found after the RGB rows were packed: written as RGBA), read back by stb_image to the byte.
+TEST(Export, PngEncodingIsLosslessOnLargeFramesInStrips) {
+  Image img;
+  img.width = 1280;
+  img.height = 720;
+  img.rgba.resize(static_cast<std::size_t>(img.width) * img.height * 4);
+  std::uint32_t state = 777;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      std::uint8_t* p = img.pixel(x, y);
+      state = state * 1664525u + 1013904223u;
+      // Flat colour with lines and a band of noise: long matches and literals in every strip.
+      const bool noisy = (y % 97) < 3 || (x % 211) == 0;
+      p[0] = noisy ? static_cast<std::uint8_t>(state >> 24) : 250;
+      p[1] = static_cast<std::uint8_t>(noisy ? state >> 16 : y);
+      p[2] = static_cast<std::uint8_t>(noisy ? state >> 8 : x);
+      p[3] = 255;
+    }
+  }
+  for (const bool translucent : {false, true}) {
+    if (translucent) img.pixel(img.width - 1, img.height - 1)[3] = 128;
+    const std::string png = encode_png(img);
+    ASSERT_GT(png.size(), 26u);
+    EXPECT_EQ(static_cast<int>(png[25]), translucent ? 6 : 2);  // IHDR colour type: RGBA, RGB
+    const std::size_t row_bytes = 1 + static_cast<std::size_t>(img.width) * (translucent ? 4 : 3);
+    EXPECT_EQ(inflated_idat(png).size(), row_bytes * img.height) << "zlib's inflate and its Adler-32 check";
+    const fs::path path =
+        fs::path(ES_TEST_OUTPUT_DIR) / (std::string("large_") + (translucent ? "rgba" : "rgb") + ".png");
+    write_png(path, img);
+    EXPECT_EQ(read_png(path).rgba, img.rgba) << (translucent ? "RGBA" : "RGB");
   }
 }
 
