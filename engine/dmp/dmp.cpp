@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace es {
 
@@ -87,34 +88,65 @@ JointTrajectory Dmp::rollout(const DmpParameters& p, const Vec& y0, int steps) c
   return out;
 }
 
+namespace {
+
+// The integrator of Dmp::integrate, joint by joint in scalars: the same operations in the same
+// order as the array expressions it replaces (bit for bit the same trajectory), without their
+// per-expression overhead on 5-element arrays; with tau = 1 (the reacher's 100 steps of 10 ms)
+// the divisions by tau, exact identities there, are left out of the recurrence's dependency chain.
+template <bool kUnitTau>
+void integrate_joints(const double* F, int J, int steps, int S, double tau, double T, double h, double az, double bz,
+                      const double* g, const double* gd, const double* y0, JointTrajectory& out) {
+  const auto per_tau = [tau](double v) { return kUnitTau ? v : v / tau; };
+  std::vector<double> state(3 * static_cast<std::size_t>(J));
+  double* y = state.data();
+  double* z = y + J;
+  double* zd = z + J;
+  for (int j = 0; j < J; ++j) {
+    y[j] = y0[j];
+    z[j] = 0.0;
+  }
+  double t = 0.0;
+  const double* f = F;  // the forcing row of the current integration point
+  auto zdot = [&](double tt) {
+    const double to_go = T - tt;
+    for (int j = 0; j < J; ++j) zd[j] = per_tau(az * (bz * (g[j] - gd[j] * to_go - y[j]) + tau * gd[j] - z[j]) + f[j]);
+  };
+  for (int k = 0; k <= steps; ++k) {
+    zdot(t);
+    for (int j = 0; j < J; ++j) {
+      out.position(k, j) = y[j];
+      out.velocity(k, j) = per_tau(z[j]);
+      out.acceleration(k, j) = per_tau(zd[j]);
+    }
+    if (k == steps) break;
+    for (int s = 0; s < S; ++s) {
+      if (s > 0) zdot(t);
+      for (int j = 0; j < J; ++j) {
+        z[j] += h * zd[j];
+        y[j] += per_tau(h * z[j]);
+      }
+      t += h;
+      f += J;
+    }
+  }
+}
+
+}  // namespace
+
 void Dmp::integrate(const RowMat& F, const Vec& goal, const Vec& gdot, const Vec& y0, int steps,
                     JointTrajectory& out) const {
+  // Semi-implicit Euler (velocity first, then position with the new velocity), all joints at
+  // once; out samples every S-th integration point:
+  //   zd = (a_z (b_z (g - gdot (T - t) - y) + tau gdot - z) + f) / tau,  z += h zd,  y += h z / tau.
   const int J = config_.joints, S = config_.substeps;
   const double tau = config_.tau, T = config_.duration;
   const double h = config_.dt / S;
   const double az = alpha_z(), bz = beta_z();
-  // Semi-implicit Euler (velocity first, then position with the new velocity), all joints at
-  // once; out samples every S-th integration point.
-  Eigen::ArrayXd y = y0.array(), z = Eigen::ArrayXd::Zero(J), zd(J);
-  const Eigen::ArrayXd g = goal.array(), gd = gdot.array();
-  double t = 0.0;
-  int point = 0;
-  auto zdot = [&](double tt) {
-    zd = (az * (bz * (g - gd * (T - tt) - y) + tau * gd - z) + F.row(point).transpose().array()) / tau;
-  };
-  for (int k = 0; k <= steps; ++k) {
-    zdot(t);
-    out.position.row(k) = y.matrix().transpose();
-    out.velocity.row(k) = (z / tau).matrix().transpose();
-    out.acceleration.row(k) = (zd / tau).matrix().transpose();
-    if (k == steps) break;
-    for (int s = 0; s < S; ++s) {
-      if (s > 0) zdot(t);
-      z += h * zd;
-      y += h * z / tau;
-      t += h;
-      ++point;
-    }
+  if (tau == 1.0) {
+    integrate_joints<true>(F.data(), J, steps, S, tau, T, h, az, bz, goal.data(), gdot.data(), y0.data(), out);
+  } else {
+    integrate_joints<false>(F.data(), J, steps, S, tau, T, h, az, bz, goal.data(), gdot.data(), y0.data(), out);
   }
 }
 
