@@ -270,12 +270,14 @@ DualEvaluation EmpoweredDual::sample_terms(double eta, const Vec& mu, bool with_
   return ev;
 }
 
-DualEvaluation EmpoweredDual::combine(double eta, const Vec& mu, const GridSums& g, bool with_hessian) const {
+DualEvaluation EmpoweredDual::combine(double eta, const Vec& mu, const GridSums& g, bool with_hessian,
+                                      const Vec* known_mean) const {
   DualEvaluation ev = sample_terms(eta, mu, with_hessian);
   const Eigen::Index K = phi_.cols();
   if (!K) return ev;
   ev.value += beta_ * (g.log_partition + log_cell_volume_);
-  const Vec Eq = grid_mean(g);
+  ev.grid_mean = known_mean ? *known_mean : grid_mean(g);
+  const Vec& Eq = ev.grid_mean;
   ev.gradient.tail(K) = phi_.transpose() * ev.weights - Eq;
   if (with_hessian) ev.hessian.bottomRightCorner(K, K) += grid_covariance(g, Eq) / beta_;
   return ev;
@@ -381,13 +383,14 @@ DualSolution EmpoweredDual::solve(double eta0, const Vec& mu0, double tolerance,
       // mu = 0), eta sits at its lower limit and the sample term is max_i (R_i + mu.phi_i),
       // piecewise linear: its Hessian Cov_w(phi) / eta is an artefact of eta's limit and would
       // freeze mu. The grid term's curvature alone gives the step out.
-      H = grid_covariance(current, grid_mean(current)) / beta_;
+      H = grid_covariance(current, ev.grid_mean) / beta_;
       factor();
       ++sol.hessian_evaluations;
       stale = false;
       fresh = true;
     } else if (stale) {
-      const DualEvaluation hev = combine(eta, mu, current, true);
+      // At the point of ev: its grid mean, the same numbers, is not taken again.
+      const DualEvaluation hev = combine(eta, mu, current, true, &ev.grid_mean);
       H = hev.hessian.bottomRightCorner(K, K);
       const double h_ee = hev.hessian(0, 0);
       if (h_ee > 0) H -= hev.hessian.block(1, 0, K, 1) * hev.hessian.block(0, 1, 1, K) / h_ee;

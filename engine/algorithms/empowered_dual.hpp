@@ -35,6 +35,7 @@ struct DualEvaluation {
   Mat hessian;       // (1 + K) x (1 + K)
   Vec weights;       // w_i, normalised
   Vec grid_density;  // q_c, normalised (empty when K = 0)
+  Vec grid_mean;     // E_q[phi] (empty when K = 0)
 };
 
 struct DualSolution {
@@ -134,7 +135,9 @@ class EmpoweredDual {
   // sample terms.
   DualEvaluation sample_terms(double eta, const Vec& mu, bool with_hessian) const;
   // evaluate() from grid sums already taken at mu.
-  DualEvaluation combine(double eta, const Vec& mu, const GridSums& g, bool with_hessian) const;
+  // `known_mean`: grid_mean(g), already taken.
+  DualEvaluation combine(double eta, const Vec& mu, const GridSums& g, bool with_hessian,
+                         const Vec* known_mean = nullptr) const;
 
   Vec R_;
   Mat phi_;
