@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -96,9 +97,15 @@ bool zlib_stream(const Bytes& scanlines, std::size_t row_bytes, std::string& out
     parts[k].last = k + 1 == strips;
   }
   std::vector<std::thread> threads;
-  for (std::size_t k = 1; k < strips; ++k) {
-    threads.emplace_back(deflate_strip, std::cref(scanlines), std::ref(parts[k]));
+  std::size_t started = 1;
+  try {
+    for (; started < strips; ++started) {
+      threads.emplace_back(deflate_strip, std::cref(scanlines), std::ref(parts[started]));
+    }
+  } catch (const std::system_error&) {
+    // No thread to be had: this one deflates the strips left (the same stream, more slowly).
   }
+  for (std::size_t k = started; k < strips; ++k) deflate_strip(scanlines, parts[k]);
   deflate_strip(scanlines, parts[0]);
   for (auto& t : threads) t.join();
   std::size_t total = 6;
