@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/rng.hpp"
+#include "engine/outcomes/outcome_density.hpp"
 #include "engine/policy/gaussian.hpp"
 #include "engine/tasks/outcome_space.hpp"
 
@@ -77,11 +78,9 @@ struct UpdateInput {
   const Gaussian* initial = nullptr;
 };
 
-struct UpdateReport {
-  std::string algorithm;
-  double beta = 0.0;  // the dual's beta, in reward units (UpdateSettings::reward_beta())
-  double eta = 0.0;
-  Vec mu;
+// What an update did: its learned outcome density (the base: algorithm, beta, eta, mu, centres,
+// bandwidths, domain, cells) and how the solve and the fit went.
+struct UpdateReport : OutcomeDensity {
   double dual = 0.0;
   Vec weights;  // normalised
   double ess = 0.0;
@@ -93,10 +92,6 @@ struct UpdateReport {
   int dual_iterations = 0;
   double gradient_norm = 0.0;
   bool converged = true;
-  Mat centers;  // K x d RBF centres (empty for REPS/MORE/finite)
-  Vec bandwidths;
-  Vec domain_lo, domain_hi;
-  int cells = 0;
   double omega = 0.0, entropy_target = 0.0;  // MORE
   bool fallback = false;                     // an update fell back to a safer one
   std::vector<std::string> warnings;

@@ -56,18 +56,6 @@ nlohmann::json mean_std_json(const MeanStd& m) {
   return {{"mean", m.mean}, {"std", m.std}};
 }
 
-// What the renderer needs for the learned outcome density p(o) ~ exp(-mu.phi(o)/beta), with mu and
-// beta in the same (reward) units: the dual's beta, the configuration's times the task's beta_unit.
-nlohmann::json last_update_json(const UpdateReport& u) {
-  return {{"algorithm", u.algorithm},
-          {"beta", u.beta},
-          {"eta", u.eta},
-          {"centers", to_json(u.centers)},
-          {"bandwidths", to_json(u.bandwidths)},
-          {"mu", to_json(u.mu)},
-          {"domain", {{"lo", to_json(u.domain_lo)}, {"hi", to_json(u.domain_hi)}, {"cells", u.cells}}}};
-}
-
 nlohmann::json recorded_json(const std::vector<RecordedIteration>& recorded) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& r : recorded) {
@@ -75,7 +63,7 @@ nlohmann::json recorded_json(const std::vector<RecordedIteration>& recorded) {
                    {"theta", to_json(r.theta)},
                    {"outcome", to_json(r.outcomes)},
                    {"reward", to_json(r.rewards)},
-                   {"update", last_update_json(r.update)}});
+                   {"update", to_json(static_cast<const OutcomeDensity&>(r.update))}});
   }
   return out;
 }
@@ -391,7 +379,7 @@ nlohmann::json samples_json(const ExperimentResult& r) {
                       {"reward", to_json(tr.rewards)},
                       {"policy_mean", to_json(tr.final_policy.mean())},
                       {"policy_cov", to_json(tr.final_policy.cov())},
-                      {"last_update", last_update_json(tr.last_update)},
+                      {"last_update", to_json(static_cast<const OutcomeDensity&>(tr.last_update))},
                       {"recorded", recorded_json(tr.recorded)}});
   }
   return {{"outcome_space", r.outcome}, {"trials", trials}};
@@ -408,15 +396,11 @@ void check_finite(const ExperimentResult& r) {
   auto check_all = [&](const std::string& where, const std::string& what, const Mat& m) {
     for (Eigen::Index i = 0; i < m.size(); ++i) check(where, what, m.data()[i]);
   };
-  // What last_update_json writes of an update.
-  auto check_update = [&](const std::string& where, const UpdateReport& u) {
-    check(where, "the update's eta", u.eta);
-    check(where, "the update's beta", u.beta);
-    check_all(where, "an RBF centre", u.centers);
-    check_all(where, "an RBF bandwidth", u.bandwidths);
-    check_all(where, "mu", u.mu);
-    check_all(where, "the integration domain", u.domain_lo);
-    check_all(where, "the integration domain", u.domain_hi);
+  // What a run directory writes of an update (outcome_density.hpp's fields).
+  auto check_update = [&](const std::string& where, const OutcomeDensity& u) {
+    std::string what;
+    double x = 0;
+    if (first_non_finite_field(u, what, x)) fail(where, what, x);
   };
   for (std::size_t t = 0; t < r.trials.size(); ++t) {
     const TrialResult& tr = r.trials[t];

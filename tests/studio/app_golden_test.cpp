@@ -33,6 +33,17 @@ TEST(AppGolden, TableTennisAfterTwoIterations) {
   expect_app_golden(h, "app_table_tennis");
 }
 
+// The third task in the window, from its live scene's registration alone
+// (ui/studio/scenes/puck_live_scene.cpp): the table, the puck paths, the outcome view.
+TEST(AppGolden, PuckEmpoweredAfterThreeIterations) {
+  AppOptions o = test_options("puck", 30);
+  o.config.algorithm = "empowered";
+  o.config.update.beta = 1000;
+  HeadlessApp h(std::move(o));
+  step_all(h, 3);
+  expect_app_golden(h, "app_puck");
+}
+
 TEST(AppGolden, CompareRepsWithEmpowered) {
   AppOptions o = test_options("reacher", 30);
   o.config.algorithm = "reps";

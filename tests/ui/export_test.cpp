@@ -21,6 +21,7 @@
 #include "ui/export/figures.hpp"
 #include "ui/export/png.hpp"
 #include "ui/export/view_export.hpp"
+#include "ui/scenes/puck_pictures.hpp"
 #include "ui/scenes/reacher_pictures.hpp"
 
 namespace es::ui {
@@ -137,6 +138,33 @@ TEST(Export, TableTennisViewsOfARunDraw) {
   const auto figures = build_figures({run});
   ASSERT_EQ(figures.size(), 4u);
   EXPECT_EQ(figures[1].name, "fig6_ball_paths");
+}
+
+// The third task's pictures come from its registration alone (ui/scenes/puck_pictures.cpp): its
+// view is the export default for its runs, and its figure set is Figs. 9-11.
+TEST(Export, PuckViewsAndFiguresComeFromItsRegistration) {
+  const RunData run = load_run(tiny_run("puck", "empowered"));
+  EXPECT_EQ(default_view(run.task), "puck");
+  for (const char* view : {"puck", "outcomes"}) {
+    ExportRequest r;
+    r.view = parse_view(view);
+    r.width = 640;
+    r.height = 360;
+    const Image img = testing::renderer().render(build_view(run, r), r.width, r.height);
+    expect_data_drawn(img, run, r, view);
+  }
+  const PuckSceneData scene = puck_scene(run, 0);
+  ASSERT_EQ(scene.samples.size(), 16u);
+  for (Eigen::Index i = 0; i < run.trials[0].outcome.rows(); ++i) {  // replay = the stored outcomes
+    EXPECT_NEAR(scene.samples[static_cast<std::size_t>(i)].puck.back().x(), run.trials[0].outcome(i, 0), 1e-9);
+  }
+  const auto figures = build_figures({run});
+  ASSERT_EQ(figures.size(), 3u);
+  EXPECT_EQ(figures[0].name, "fig9_curves");
+  EXPECT_EQ(figures[1].name, "fig10_puck_paths");
+  ExportRequest r;
+  r.view = "table-top";
+  EXPECT_THROW(build_view(run, r), InputError);  // another task's view
 }
 
 TEST(Export, ClearErrors) {

@@ -3,11 +3,14 @@
 
 #include <cmath>
 
+#include "engine/core/rng.hpp"
+#include "engine/tasks/puck/puck_task.hpp"
 #include "tests/ui/golden.hpp"
 #include "tests/ui/synthetic.hpp"
 #include "tests/ui/test_renderer.hpp"
 #include "ui/views/curves_view.hpp"
 #include "ui/views/outcome_view.hpp"
+#include "ui/views/puck_view.hpp"
 #include "ui/views/reacher_view.hpp"
 #include "ui/views/table_tennis_view.hpp"
 #include "ui/views/table_top_view.hpp"
@@ -128,6 +131,25 @@ TEST(ViewGolden, TableTopLandingPoints) {
   DrawList dl;
   TableTopView::draw(dl, d, TableTopView::default_camera(d, kFrame), kFrame);
   expect_golden("table_top_landing_points", dl);
+}
+
+// The puck table from simulated rollouts of the initial policy (Box2D is deterministic): paths,
+// resting places, the goal's thirds, and one rollout's arm, paddle and puck mid-slide.
+TEST(ViewGolden, PuckTable) {
+  const PuckTask task(PuckOptions::from_json(nlohmann::json::object()));
+  Rng rng(3);
+  const Mat theta = task.initial_policy().sample(rng, 20);
+  PuckSceneData d;
+  for (Eigen::Index i = 0; i < theta.rows(); ++i) {
+    const Rollout r = task.rollout(theta.row(i).transpose(), 1, true);
+    d.samples.push_back(std::any_cast<const PuckTrace&>(r.trace));
+  }
+  d.animated = 2;
+  d.step = 130;
+  d.title = "Puck: 20 rollouts of the initial policy, rollout 2 at t = 1.3 s";
+  DrawList dl;
+  PuckView::draw(dl, d, PuckView::default_camera(d, kFrame), kFrame);
+  expect_golden("puck_table", dl);
 }
 
 }  // namespace

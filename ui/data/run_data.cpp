@@ -121,32 +121,6 @@ void check_summary_against_curves(const nlohmann::json& summary, const RunData& 
   }
 }
 
-LastUpdate read_last_update(const nlohmann::json& u, const std::string& what, Eigen::Index d) {
-  if (!u.is_object()) throw InputError(what + " must be a JSON object");
-  LastUpdate lu;
-  lu.algorithm = u.value("algorithm", std::string());
-  lu.beta = u.value("beta", 0.0);
-  lu.eta = u.value("eta", 0.0);
-  if (!std::isfinite(lu.beta) || !std::isfinite(lu.eta)) throw InputError(what + ": beta and eta must be finite");
-  lu.centers = finite_matrix(u.at("centers"), what + ".centers", -1, -1);
-  const Eigen::Index K = lu.centers.rows();
-  if (K > 0 && lu.centers.cols() != d) {
-    throw InputError(what + ".centers has " + std::to_string(lu.centers.cols()) + " columns for " + std::to_string(d) +
-                     "-dimensional outcomes");
-  }
-  lu.bandwidths = finite_vector(u.at("bandwidths"), what + ".bandwidths", K);
-  if (K > 0 && !(lu.bandwidths.array() > 0).all()) throw InputError(what + ".bandwidths must be positive");
-  lu.mu = finite_vector(u.at("mu"), what + ".mu", K > 0 ? K : -1);
-  const nlohmann::json& domain = u.at("domain");
-  lu.domain_lo = finite_vector(domain.at("lo"), what + ".domain.lo");
-  lu.domain_hi = finite_vector(domain.at("hi"), what + ".domain.hi", lu.domain_lo.size());
-  if (lu.domain_lo.size() != 0 && lu.domain_lo.size() != d) {
-    throw InputError(what + ".domain has " + std::to_string(lu.domain_lo.size()) + " coordinates for " +
-                     std::to_string(d) + "-dimensional outcomes");
-  }
-  return lu;
-}
-
 }  // namespace
 
 std::string RunData::label() const {
@@ -280,7 +254,7 @@ RunData load_run(const fs::path& dir) {
                          " is not curves.csv's last reward_mean " + format_number(curves_reward) +
                          " (files of different runs?)");
       }
-      if (t.contains("last_update")) ts.update = read_last_update(t["last_update"], tw + ".last_update", d);
+      if (t.contains("last_update")) ts.update = outcome_density_from_json(t["last_update"], tw + ".last_update", d);
       // The samples of earlier iterations kept by `run --keep-last / --record-every` (absent in
       // run directories from before they were kept): each iteration once, in order, and each
       // set's rewards those of its row of curves.csv.
@@ -311,7 +285,7 @@ RunData load_run(const fs::path& dir) {
                              " is not curves.csv's reward_mean " + format_number(row_reward) + " of iteration " +
                              std::to_string(rs.iteration));
           }
-          if (r.contains("update")) rs.update = read_last_update(r["update"], rw + ".update", d);
+          if (r.contains("update")) rs.update = outcome_density_from_json(r["update"], rw + ".update", d);
           run.recorded.push_back(std::move(rs));
         }
       }

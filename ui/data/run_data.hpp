@@ -9,18 +9,14 @@
 #include <vector>
 
 #include "engine/core/types.hpp"
+#include "engine/outcomes/outcome_density.hpp"
 
 namespace es::ui {
 
 // The last policy update of a trial: what the outcome density p(o) ~ exp(-mu.phi(o)/beta) needs.
 // beta is the dual's, in reward units like mu (the configuration's beta times the task's beta_unit).
-struct LastUpdate {
-  std::string algorithm;
-  double beta = 0, eta = 0;
-  Mat centers;  // K x d
-  Vec bandwidths, mu;
-  Vec domain_lo, domain_hi;
-};
+// The learned outcome density of the update that made these samples (engine/outcomes/outcome_density.hpp).
+using LastUpdate = OutcomeDensity;
 
 struct TrialSamples {
   int trial = 0, iteration = 0;

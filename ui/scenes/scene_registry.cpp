@@ -1,5 +1,6 @@
 #include "ui/scenes/scene_registry.hpp"
 
+#include "ui/scenes/puck_pictures.hpp"
 #include "ui/scenes/reacher_pictures.hpp"
 #include "ui/scenes/table_tennis_pictures.hpp"
 
@@ -10,6 +11,7 @@ const std::vector<TaskPictures>& scene_registry() {
     std::vector<TaskPictures> e;
     register_reacher_pictures(e);
     register_table_tennis_pictures(e);
+    register_puck_pictures(e);
     return e;
   }();
   return entries;

@@ -4,20 +4,13 @@
 
 namespace es::studio {
 
+std::string snapshot_title(const Snapshot& s) {
+  return LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
+}
+
 std::optional<ui::LastUpdate> last_update(const Snapshot& s) {
-  if (!s.last) return std::nullopt;
-  const UpdateReport& r = s.last->report;
-  if (r.mu.size() == 0) return std::nullopt;
-  ui::LastUpdate u;
-  u.algorithm = r.algorithm;
-  u.beta = r.beta;  // the dual's, in the units of mu
-  u.eta = r.eta;
-  u.centers = r.centers;
-  u.bandwidths = r.bandwidths;
-  u.mu = r.mu;
-  u.domain_lo = r.domain_lo;
-  u.domain_hi = r.domain_hi;
-  return u;
+  if (!s.last || s.last->report.mu.size() == 0) return std::nullopt;
+  return static_cast<const OutcomeDensity&>(s.last->report);
 }
 
 ui::OutcomeViewData outcome_data(const Snapshot& s) {

@@ -10,6 +10,8 @@
 
 namespace es::studio {
 
+// "REPS: iteration 12": the learner and the iteration the snapshot shows.
+std::string snapshot_title(const Snapshot& s);
 // The last iteration's rollouts' traces of the task's type (each task's live scene in
 // ui/studio/scenes/ asks for its own); empty before the first iteration.
 template <class Trace>
@@ -20,6 +22,14 @@ std::vector<Trace> snapshot_traces(const Snapshot& s) {
     if (const Trace* t = trace_as<Trace>(r)) out.push_back(*t);
   }
   return out;
+}
+// A task's scene data (samples of its trace type, a title) from the snapshot.
+template <class SceneData, class Trace>
+SceneData snapshot_scene(const Snapshot& s) {
+  SceneData d;
+  d.samples = snapshot_traces<Trace>(s);
+  d.title = snapshot_title(s);
+  return d;
 }
 ui::OutcomeViewData outcome_data(const Snapshot& s);
 // Overlaid curves of several learners (one series each, no spread: one trial per learner).

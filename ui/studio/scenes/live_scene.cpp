@@ -11,6 +11,7 @@ const std::vector<LiveScene>& live_scene_registry() {
     std::vector<LiveScene> e;
     register_reacher_live_scene(e);
     register_table_tennis_live_scene(e);
+    register_puck_live_scene(e);
     return e;
   }();
   return entries;

@@ -34,5 +34,6 @@ const LiveScene& live_scene(const std::string& task);
 
 void register_reacher_live_scene(std::vector<LiveScene>& entries);
 void register_table_tennis_live_scene(std::vector<LiveScene>& entries);
+void register_puck_live_scene(std::vector<LiveScene>& entries);
 
 }  // namespace es::studio

@@ -17,13 +17,6 @@ namespace es::studio {
 
 namespace {
 
-ui::ReacherSceneData reacher_scene(const Snapshot& s) {
-  ui::ReacherSceneData d;
-  d.samples = snapshot_traces<ReacherTrace>(s);
-  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
-  return d;
-}
-
 void reacher_toolbar(AppState& st) {
   ImGui::NewLine();  // the editing tools get their own row at 1280 x 720
   ImGui::TextDisabled("edit:");
@@ -75,7 +68,7 @@ void draw_selection(ui::DrawList& dl, const ui::Camera2D& cam, const ReacherEdit
 
 void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   st.editor.sync(s.task ? s.task->options() : nlohmann::json());
-  ui::ReacherSceneData d = reacher_scene(s);
+  ui::ReacherSceneData d = snapshot_scene<ui::ReacherSceneData, ReacherTrace>(s);
   for (auto& t : d.samples) {  // edits show at once; the arms follow at the next iteration
     t.obstacles = st.editor.obstacles();
     t.target = st.editor.target();
@@ -133,8 +126,7 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   key.add(w).add(h).add(d.overlay_final).add(d.animated).add(d.step).add(st.editor.selected());
   key.add(st.editor.target()).add(picked_trace);
   // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane.
-  const LoadedPoint* sweep_point = sweep_points_in_plane(st, s);
-  key.add(static_cast<const void*>(sweep_point));
+  key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   const std::uint64_t data = Key().add(&s).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
@@ -142,17 +134,7 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
     ui::DrawList dl;
     ui::ReacherView::draw(dl, d, cam, panel);
     draw_selection(dl, cam, st.editor);
-    if (pick_in_plane(st, s)) {
-      dl.begin_layer(cam.transform(), cam.viewport);
-      draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
-    }
-    if (sweep_point) {
-      dl.begin_layer(cam.transform(), cam.viewport);
-      draw_sweep_points(dl, sweep_point->outcomes, 6.0f);
-    }
-    st.scene.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
-    st.scene.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    st.data_redraw_done |= st.scene.last_redraw_was_data();
+    finish_plane_scene(st, s, dl, cam, 6.0f, st.scene, w, h, key.value(), data, t0);
   }
 }
 

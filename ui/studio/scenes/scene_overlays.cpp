@@ -44,4 +44,20 @@ void draw_sweep_points(ui::DrawList& dl, const Mat& o, float size) {
   }
 }
 
+void finish_plane_scene(AppState& st, const Snapshot& s, ui::DrawList& dl, const ui::Camera2D& cam, float sweep_dot,
+                        ViewCanvas& canvas, int width, int height, std::uint64_t key, std::uint64_t data,
+                        std::chrono::steady_clock::time_point started) {
+  if (pick_in_plane(st, s)) {
+    dl.begin_layer(cam.transform(), cam.viewport);
+    draw_pick_marks(dl, *st.skills.picked(), static_cast<float>(1.0 / cam.pixels_per_unit.x()));
+  }
+  if (const LoadedPoint* sweep_point = sweep_points_in_plane(st, s)) {
+    dl.begin_layer(cam.transform(), cam.viewport);
+    draw_sweep_points(dl, sweep_point->outcomes, sweep_dot);
+  }
+  canvas.render(*st.debug_draw, dl, width, height, key, data, st.time);
+  canvas.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  st.data_redraw_done |= canvas.last_redraw_was_data();
+}
+
 }  // namespace es::studio

@@ -2,6 +2,9 @@
 // What every task's live scene draws the same way: the replay of the selected (or picked)
 // sample, the picked skill's requested and achieved outcome, and the Trade-off tab's loaded
 // sweep point, where outcomes are points of the scene's plane.
+#include <chrono>
+#include <cstdint>
+
 #include "engine/learning/session.hpp"
 #include "ui/draw/draw_list.hpp"
 #include "ui/studio/app_state.hpp"
@@ -27,5 +30,12 @@ void draw_pick_marks(ui::DrawList& dl, const PickedSkill& p, float pixel);
 const LoadedPoint* sweep_points_in_plane(const AppState& st, const Snapshot& s);
 // Its outcomes as purple dots, as in the Outcomes view (into the current 2-D layer).
 void draw_sweep_points(ui::DrawList& dl, const Mat& outcomes, float size);
+
+// The overlays every plane scene shares (the picked skill's marks, the sweep point's dots of
+// `sweep_dot` pixels) drawn over `dl` in `cam`'s plane, then `dl` rendered into `canvas`, its
+// cost since `started` recorded: the end of a 2-D scene's redraw.
+void finish_plane_scene(AppState& st, const Snapshot& s, ui::DrawList& dl, const ui::Camera2D& cam, float sweep_dot,
+                        ViewCanvas& canvas, int width, int height, std::uint64_t key, std::uint64_t data,
+                        std::chrono::steady_clock::time_point started);
 
 }  // namespace es::studio

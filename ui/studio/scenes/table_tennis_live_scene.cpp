@@ -21,13 +21,6 @@ namespace es::studio {
 
 namespace {
 
-ui::TableTennisSceneData table_tennis_scene(const Snapshot& s) {
-  ui::TableTennisSceneData d;
-  d.samples = snapshot_traces<TableTennisTrace>(s);
-  d.title = LearnerSet::label(s.config) + ": iteration " + std::to_string(s.iteration);
-  return d;
-}
-
 // The rally camera: the table from above with the revealed rallies' landing points, and for the
 // latest one the opponent's prediction (cross), where it was when the ball landed (its reach as
 // a circle, its path from the ready position) and the landing (green: won, red: reached, grey:
@@ -95,7 +88,7 @@ void table_tennis_toolbar(AppState& st) {
 }
 
 void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
-  ui::TableTennisSceneData d = table_tennis_scene(s);
+  ui::TableTennisSceneData d = snapshot_scene<ui::TableTennisSceneData, TableTennisTrace>(s);
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<TableTennisTrace>(picked->rollout) : nullptr;
   if (picked_trace) d.samples.push_back(*picked_trace);

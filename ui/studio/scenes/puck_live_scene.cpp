@@ -1,0 +1,59 @@
+#include <imgui.h>
+
+#include <chrono>
+
+#include "ui/studio/app_state.hpp"
+#include "ui/studio/scenes/live_scene.hpp"
+#include "ui/studio/scenes/scene_overlays.hpp"
+#include "ui/studio/skills_panel.hpp"
+#include "ui/studio/snapshot_views.hpp"
+#include "ui/views/puck_view.hpp"
+
+// The puck-shooting task in the live window: the table from above with every sample's puck path
+// and resting place, the selected (or picked) rollout replayed (arm, paddle, puck); with the
+// final-position outcome, a click on the table picks a skill whose puck stops there.
+namespace es::studio {
+
+namespace {
+
+void puck_toolbar(AppState&) {
+  ImGui::NewLine();
+}
+
+void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
+  ui::PuckSceneData d = snapshot_scene<ui::PuckSceneData, PuckTrace>(s);
+  const auto& picked = st.skills.picked();
+  const auto* picked_trace = picked ? trace_as<PuckTrace>(picked->rollout) : nullptr;
+  if (picked_trace) d.samples.push_back(*picked_trace);
+  const int sel = replayed_sample(st, static_cast<int>(d.samples.size()), picked_trace != nullptr);
+  const PuckTrace* replayed = sel >= 0 ? &d.samples[static_cast<std::size_t>(sel)] : nullptr;
+  d.show_paths = st.settings.overlay_samples;
+  d.animated = st.settings.replay || !st.settings.overlay_samples || picked_trace ? sel : -1;
+  d.step = replayed ? replay_step(st, static_cast<int>(replayed->puck.size()), replayed->dt) : -1;
+
+  const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
+  const ui::Camera2D cam = ui::PuckView::default_camera(d, panel);
+  if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && scene_outcomes(s)) {
+    const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
+    request_pick(st, s, cam.to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y)));
+  }
+
+  Key key;
+  key.add(w).add(h).add(d.show_paths).add(d.animated).add(d.step).add(picked_trace);
+  key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
+  const std::uint64_t data = Key().add(&s).value();
+  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    ui::DrawList dl;
+    ui::PuckView::draw(dl, d, cam, panel);
+    finish_plane_scene(st, s, dl, cam, 6.0f, st.scene, w, h, key.value(), data, t0);
+  }
+}
+
+}  // namespace
+
+void register_puck_live_scene(std::vector<LiveScene>& entries) {
+  entries.push_back({"puck", &AppState::scene, puck_toolbar, puck_scene_view});
+}
+
+}  // namespace es::studio
