@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/outcomes/rbf_features.hpp"
 #include "ui/draw/plot.hpp"
@@ -37,10 +38,23 @@ void draw_heatmap(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam) {
     }
   }
   const Vec logp = outcome_log_density(*d.update, grid);
-  const double top = logp.maxCoeff();
+  // The density is defined on the update's integration domain (eq. 7's integral) only: outside
+  // it the features fade to zero and exp(-mu.phi/beta) is no density of anything, so the map is
+  // drawn, and scaled to its maximum, inside the domain.
+  const LastUpdate& u = *d.update;
+  const bool bounded = u.domain_lo.size() == 2 && u.domain_hi.size() == 2;
+  auto inside = [&](Eigen::Index k) {
+    return !bounded || (grid(k, 0) >= u.domain_lo[0] && grid(k, 0) <= u.domain_hi[0] && grid(k, 1) >= u.domain_lo[1] &&
+                        grid(k, 1) <= u.domain_hi[1]);
+  };
+  double top = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index k = 0; k < logp.size(); ++k) {
+    if (inside(k)) top = std::max(top, logp[k]);
+  }
   const double wx = (hi.x() - lo.x()) / n, wy = (hi.y() - lo.y()) / n;
   for (int j = 0; j < n; ++j) {
     for (int i = 0; i < n; ++i) {
+      if (!inside(j * n + i)) continue;
       const double p = std::exp(logp[j * n + i] - top);  // relative to the maximum
       const float x0 = static_cast<float>(lo.x() + i * wx), y0 = static_cast<float>(lo.y() + j * wy);
       dl.rect_filled(x0, y0, x0 + static_cast<float>(wx), y0 + static_cast<float>(wy), viridis(p));

@@ -6,6 +6,11 @@
 
 namespace es::studio {
 
+// Defined in each task's NAME_live_scene.cpp (they have no header: nothing else calls them).
+void register_reacher_live_scene(std::vector<LiveScene>& entries);
+void register_table_tennis_live_scene(std::vector<LiveScene>& entries);
+void register_puck_live_scene(std::vector<LiveScene>& entries);
+
 const std::vector<LiveScene>& live_scene_registry() {
   static const std::vector<LiveScene> entries = [] {
     std::vector<LiveScene> e;

@@ -32,8 +32,4 @@ const std::vector<LiveScene>& live_scene_registry();
 // The task's entry; for a task that registered none, one that says so in the panel.
 const LiveScene& live_scene(const std::string& task);
 
-void register_reacher_live_scene(std::vector<LiveScene>& entries);
-void register_table_tennis_live_scene(std::vector<LiveScene>& entries);
-void register_puck_live_scene(std::vector<LiveScene>& entries);
-
 }  // namespace es::studio
