@@ -43,14 +43,7 @@ OutcomeViewData outcome_data(const RunData& run, int trial, int iteration) {
   d.rewards = ts.reward;
   d.update = ts.update;
   for (const auto& s : task->outcome_spaces()) {
-    if (s.name != run.outcome_space) continue;
-    d.finite = s.finite;
-    d.class_labels = s.labels;
-    d.unit = s.finite ? "" : s.unit;
-    d.lo = s.lo;
-    d.hi = s.hi;
-    if (s.dim == 2) d.axis_names = {"x", "y"};
-    if (s.dim == 1) d.axis_names = {s.name};
+    if (s.name == run.outcome_space) d.describe(s);
   }
   d.title = run.label() + ": outcomes (" + run.outcome_space + "), iteration " + std::to_string(ts.iteration);
   return d;

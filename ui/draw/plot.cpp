@@ -270,4 +270,16 @@ void draw_colorbar(DrawList& dl, const Font& font, const Rect& bar, double lo, d
   font.draw(dl, {bar.x, bar.y - 8}, label, {.size = 14, .align_y = 1.0f});
 }
 
+void draw_grid_cells(DrawList& dl, const OutcomeGrid& grid, const std::function<Color(Eigen::Index)>& color) {
+  const Vec size = grid.cell_size();
+  const float wx = static_cast<float>(size[0]), wy = static_cast<float>(size[1]);
+  for (Eigen::Index k = 0; k < grid.points.rows(); ++k) {
+    const Color c = color(k);
+    if (c.a == 0) continue;
+    const float x0 = static_cast<float>(grid.points(k, 0)) - 0.5f * wx;
+    const float y0 = static_cast<float>(grid.points(k, 1)) - 0.5f * wy;
+    dl.rect_filled(x0, y0, x0 + wx, y0 + wy, c);
+  }
+}
+
 }  // namespace es::ui

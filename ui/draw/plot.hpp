@@ -2,10 +2,12 @@
 // Axes for figures that read on their own: a frame around the data area, "nice" ticks with
 // labels, axis labels with units, a title, a legend, a colour bar. Everything is drawn in frame
 // pixels into the current (overlay) layer; the data area is a Camera2D's viewport.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "engine/outcomes/outcome_grid.hpp"
 #include "ui/draw/camera.hpp"
 #include "ui/draw/draw_list.hpp"
 #include "ui/draw/font.hpp"
@@ -73,6 +75,9 @@ void draw_legend_row(DrawList& dl, const Font& font, const Eigen::Vector2f& at,
 // A boxed legend in a corner of `area` (see legend_rect).
 void draw_legend(DrawList& dl, const Font& font, const Rect& area, const std::vector<LegendEntry>& entries,
                  int corner = 1);
+// The cells of a 2-D midpoint grid (engine/outcomes/outcome_grid.hpp), into the current 2-D
+// layer: cell k (row k of grid.points) filled with color(k), skipped where that is transparent.
+void draw_grid_cells(DrawList& dl, const OutcomeGrid& grid, const std::function<Color(Eigen::Index)>& color);
 // A vertical colour bar with ticks for values lo..hi.
 void draw_colorbar(DrawList& dl, const Font& font, const Rect& bar, double lo, double hi, const std::string& label,
                    Color (*map)(double));

@@ -19,26 +19,12 @@ constexpr int kCells = 80;
 
 // u(o) on a grid over the visible box, normalised to [0, 1] for the colour map.
 void draw_utility(ui::DrawList& dl, const FeedbackModel& model, const ui::Camera2D& cam) {
-  const Eigen::Vector2d lo = cam.lo(), hi = cam.hi();
-  Mat grid(kCells * kCells, 2);
-  for (int j = 0; j < kCells; ++j) {
-    for (int i = 0; i < kCells; ++i) {
-      grid(j * kCells + i, 0) = lo.x() + (i + 0.5) * (hi.x() - lo.x()) / kCells;
-      grid(j * kCells + i, 1) = lo.y() + (j + 0.5) * (hi.y() - lo.y()) / kCells;
-    }
-  }
-  const Vec u = model.utility(grid);
+  const OutcomeGrid grid = OutcomeGrid::make(cam.lo(), cam.hi(), kCells);
+  const Vec u = model.utility(grid.points);
   const double a = u.minCoeff(), b = u.maxCoeff();
   const double span = b > a ? b - a : 1.0;
-  const double wx = (hi.x() - lo.x()) / kCells, wy = (hi.y() - lo.y()) / kCells;
   dl.begin_layer(cam.transform(), cam.viewport);
-  for (int j = 0; j < kCells; ++j) {
-    for (int i = 0; i < kCells; ++i) {
-      const float x0 = static_cast<float>(lo.x() + i * wx), y0 = static_cast<float>(lo.y() + j * wy);
-      const ui::Color c = ui::viridis((u[j * kCells + i] - a) / span).with_alpha(200);
-      dl.rect_filled(x0, y0, x0 + static_cast<float>(wx), y0 + static_cast<float>(wy), c);
-    }
-  }
+  ui::draw_grid_cells(dl, grid, [&](Eigen::Index k) { return ui::viridis((u[k] - a) / span).with_alpha(200); });
 }
 
 struct Others {

@@ -22,13 +22,7 @@ ui::OutcomeViewData outcome_data(const Snapshot& s) {
     // Switched space, no iteration in it yet: an empty view of the new space.
     d.points.resize(0, s.space.finite ? 1 : s.space.dim);
   }
-  d.finite = s.space.finite;
-  d.class_labels = s.space.labels;
-  d.unit = s.space.finite ? "" : s.space.unit;
-  d.lo = s.space.lo;
-  d.hi = s.space.hi;
-  if (s.space.dim == 2) d.axis_names = {"x", "y"};
-  if (s.space.dim == 1) d.axis_names = {s.space.name};
+  d.describe(s.space);
   if (s.last && s.last->outcomes.cols() == d.points.cols()) d.update = last_update(s);
   d.title = "outcomes: " + s.outcome;
   return d;

@@ -28,38 +28,24 @@ std::string axis_label(const OutcomeViewData& d, std::size_t i) {
 }
 
 void draw_heatmap(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam) {
-  const int n = 140;
-  const Eigen::Vector2d lo = cam.lo(), hi = cam.hi();
-  Mat grid(n * n, 2);
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      grid(j * n + i, 0) = lo.x() + (i + 0.5) * (hi.x() - lo.x()) / n;
-      grid(j * n + i, 1) = lo.y() + (j + 0.5) * (hi.y() - lo.y()) / n;
-    }
-  }
-  const Vec logp = outcome_log_density(*d.update, grid);
+  const OutcomeGrid grid = OutcomeGrid::make(cam.lo(), cam.hi(), 140);
+  const Vec logp = outcome_log_density(*d.update, grid.points);
   // The density is defined on the update's integration domain (eq. 7's integral) only: outside
   // it the features fade to zero and exp(-mu.phi/beta) is no density of anything, so the map is
   // drawn, and scaled to its maximum, inside the domain.
   const LastUpdate& u = *d.update;
   const bool bounded = u.domain_lo.size() == 2 && u.domain_hi.size() == 2;
   auto inside = [&](Eigen::Index k) {
-    return !bounded || (grid(k, 0) >= u.domain_lo[0] && grid(k, 0) <= u.domain_hi[0] && grid(k, 1) >= u.domain_lo[1] &&
-                        grid(k, 1) <= u.domain_hi[1]);
+    const auto o = grid.points.row(k).transpose();
+    return !bounded || ((o.array() >= u.domain_lo.array()).all() && (o.array() <= u.domain_hi.array()).all());
   };
   double top = -std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < logp.size(); ++k) {
     if (inside(k)) top = std::max(top, logp[k]);
   }
-  const double wx = (hi.x() - lo.x()) / n, wy = (hi.y() - lo.y()) / n;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      if (!inside(j * n + i)) continue;
-      const double p = std::exp(logp[j * n + i] - top);  // relative to the maximum
-      const float x0 = static_cast<float>(lo.x() + i * wx), y0 = static_cast<float>(lo.y() + j * wy);
-      dl.rect_filled(x0, y0, x0 + static_cast<float>(wx), y0 + static_cast<float>(wy), viridis(p));
-    }
-  }
+  draw_grid_cells(dl, grid, [&](Eigen::Index k) {
+    return inside(k) ? viridis(std::exp(logp[k] - top)) : colors::kTransparent;  // relative to the maximum
+  });
 }
 
 // The samples' extent in world units (0 x 0 without samples).
@@ -318,6 +304,16 @@ Histogram histogram(const OutcomeViewData& d) {
 }
 
 }  // namespace
+
+void OutcomeViewData::describe(const OutcomeSpace& s) {
+  finite = s.finite;
+  class_labels = s.labels;
+  unit = s.finite ? "" : s.unit;
+  lo = s.lo;
+  hi = s.hi;
+  if (s.dim == 2) axis_names = {"x", "y"};
+  if (s.dim == 1) axis_names = {s.name};
+}
 
 Vec outcome_log_density(const LastUpdate& u, const Mat& points) {
   if (!(u.beta > 0) || u.mu.size() == 0) return Vec();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/types.hpp"
+#include "engine/tasks/outcome_space.hpp"
 #include "ui/data/run_data.hpp"
 #include "ui/draw/camera.hpp"
 #include "ui/draw/draw_list.hpp"
@@ -25,6 +26,9 @@ struct OutcomeViewData {
   std::vector<std::string> axis_names = {"o\u2081", "o\u2082"};
   std::string unit = "m";
   std::string title;
+
+  // The space's kind, class labels, unit, domain and axis names.
+  void describe(const OutcomeSpace& space);
 };
 
 // log p(o) up to a constant, for the rows of `points` (empty if there is no learned density).

@@ -17,6 +17,7 @@ struct TableTennisSceneData {
   int animated = 0;        // sample whose robot, racket and ball are drawn (-1: none)
   int step = -1;           // index into its sampled path and poses; -1: at the hit (or the end)
   std::string title;
+  std::string counted = "samples";  // what the traces are, in the top view's legend (e.g. "rallies")
 };
 
 class TableTennisView {

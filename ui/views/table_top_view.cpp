@@ -55,8 +55,8 @@ void TableTopView::draw(DrawList& dl, const TableTennisSceneData& d, const Camer
   dl.begin_overlay(panel);
   draw_axes(dl, font, cam, {"x [m]  (opponent \u2190   net   \u2192 robot)", "y [m]", d.title});
   char buf[96];
-  std::snprintf(buf, sizeof buf, "landing points (%d of %d samples; %d on the opponent half)", landed,
-                static_cast<int>(d.samples.size()), on_side);
+  std::snprintf(buf, sizeof buf, "landing points (%d of %d %s; %d on the opponent half)", landed,
+                static_cast<int>(d.samples.size()), d.counted.c_str(), on_side);
   draw_legend(
       dl, font, cam.viewport,
       {{LegendEntry::Kind::kPoint, buf, colors::kWhite, colors::kBlack}, {LegendEntry::Kind::kLine, "target", kTarget}},

@@ -28,6 +28,7 @@ namespace {
 void draw_rally(ui::DrawList& dl, const RallyResult& r, int revealed, const TableTennisTrace& geometry,
                 const OpponentOptions& o, const ui::Rect& panel) {
   ui::TableTennisSceneData d;
+  d.counted = "rallies";
   const int n = std::clamp(revealed, 0, static_cast<int>(r.log.size()));
   int won = 0, on_table = 0;
   for (int i = 0; i < n; ++i) {
