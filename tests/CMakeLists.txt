@@ -10,7 +10,7 @@ add_test(NAME name_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_names.s
 set_tests_properties(name_check PROPERTIES LABELS lint)
 include(GoogleTest)
 
-file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)
+file(GLOB_RECURSE ENGINE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/engine/*_test.cpp)  # tests/engine/ mirrors engine/
 if(ENGINE_TEST_SOURCES)
   add_executable(es_engine_tests ${ENGINE_TEST_SOURCES})
   target_link_libraries(es_engine_tests PRIVATE es_engine GTest::gtest_main)

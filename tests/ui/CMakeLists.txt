@@ -1,7 +1,7 @@
 # Renderer tests: golden screenshots of every view under OSMesa (no display needed).
 # Regenerate the goldens on purpose with:  ES_UPDATE_GOLDENS=1 ctest --test-dir build-ui -L ui
 # (or tests/ui/update_goldens.sh); see tests/golden/README.md.
-file(GLOB UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)  # tests/ui/ mirrors ui/; helpers at its top
 add_executable(es_ui_tests ${UI_TEST_SOURCES})
 target_link_libraries(es_ui_tests PRIVATE es_ui es_ui_imgui GTest::gtest_main)
 target_compile_definitions(es_ui_tests PRIVATE
