@@ -6,6 +6,7 @@
 
 #include "engine/core/json_options.hpp"
 #include "engine/core/limits.hpp"
+#include "engine/tasks/planar_arm.hpp"
 
 namespace es {
 namespace {
@@ -155,48 +156,19 @@ PuckTask::PuckTask(PuckOptions options)
 }
 
 std::vector<std::string> PuckTask::parameter_names() const {
-  std::vector<std::string> names;
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "literal" + string.
-  for (int j = 0; j < PuckOptions::kLinks; ++j) {
-    std::string joint = "q";
-    joint += std::to_string(j);
-    for (int b = 0; b < options_.basis; ++b) names.push_back(joint + ".w" + std::to_string(b));
-    names.push_back(joint + ".goal");
-  }
-  return names;
+  return layout().names();
 }
 
 Gaussian PuckTask::initial_policy() const {
-  const int D = parameter_dim(), B = options_.basis;
-  Vec mean = Vec::Zero(D), var(D);
-  for (int j = 0; j < PuckOptions::kLinks; ++j) {
-    for (int b = 0; b < B; ++b) var[j * (B + 1) + b] = options_.initial_weight_std * options_.initial_weight_std;
-    mean[j * (B + 1) + B] = options_.initial_goal[j];
-    var[j * (B + 1) + B] = options_.initial_goal_std * options_.initial_goal_std;
-  }
-  return Gaussian(mean, var.asDiagonal());
+  return layout().initial_policy(options_.initial_goal, options_.initial_goal_std, options_.initial_weight_std);
 }
 
 JointTrajectory PuckTask::joint_trajectory(const Vec& theta) const {
-  const int J = PuckOptions::kLinks, B = options_.basis;
-  DmpParameters p;
-  p.weights.resize(J, B);
-  p.goal.resize(J);
-  for (int j = 0; j < J; ++j) {
-    p.weights.row(j) = theta.segment(j * (B + 1), B).transpose();
-    p.goal[j] = theta[j * (B + 1) + B];
-  }
-  return dmp_.rollout(p, options_.start, options_.steps);
+  return dmp_.rollout(layout().parameters(theta), options_.start, options_.steps);
 }
 
 std::vector<Eigen::Vector2d> PuckTask::forward_kinematics(const Vec& q) const {
-  std::vector<Eigen::Vector2d> pts{Eigen::Vector2d::Zero()};
-  double angle = 0.0;
-  for (int j = 0; j < PuckOptions::kLinks; ++j) {
-    angle += q[j];
-    pts.push_back(pts.back() + options_.link_lengths[j] * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
-  }
-  return pts;
+  return planar_chain(q, options_.link_lengths);
 }
 
 int PuckTask::goal_third(const Eigen::Vector2d& p) const {

@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/dmp/dmp.hpp"
+#include "engine/tasks/planar_arm.hpp"
 #include "engine/tasks/puck/puck_trace.hpp"
 #include "engine/tasks/task.hpp"
 
@@ -86,6 +87,7 @@ class PuckTask final : public Task {
 
   const PuckOptions& puck_options() const { return options_; }
   // The DMP joint trajectory for theta (relative joint angles).
+  JointDmpLayout layout() const { return {PuckOptions::kLinks, options_.basis}; }
   JointTrajectory joint_trajectory(const Vec& theta) const;
   // Joint positions (base, end of link 1, ..., paddle centre) for relative joint angles q.
   std::vector<Eigen::Vector2d> forward_kinematics(const Vec& q) const;

@@ -8,6 +8,7 @@
 
 #include "engine/core/json_options.hpp"
 #include "engine/core/limits.hpp"
+#include "engine/tasks/planar_arm.hpp"
 
 namespace es {
 namespace {
@@ -159,6 +160,7 @@ ReacherTask::ReacherTask(ReacherOptions options)
                      .tabulate_steps = options_.steps}) {
   if (options_.initial_goal.size() == 0) options_.initial_goal = Vec::Zero(options_.links);
   start_ = Vec::Zero(options_.links);
+  link_lengths_ = Vec::Constant(options_.links, options_.link_length);
   start_[0] = std::numbers::pi / 2;
 
   OutcomeSpace mj;
@@ -201,48 +203,19 @@ ReacherTask::ReacherTask(ReacherOptions options)
 }
 
 std::vector<std::string> ReacherTask::parameter_names() const {
-  std::vector<std::string> names;
-  // Appended piecewise: GCC 12 warns falsely (-Wrestrict, PR 105329) on "literal" + string.
-  for (int j = 0; j < options_.links; ++j) {
-    std::string joint = "q";
-    joint += std::to_string(j);
-    for (int b = 0; b < options_.basis; ++b) names.push_back(joint + ".w" + std::to_string(b));
-    names.push_back(joint + ".goal");
-  }
-  return names;
+  return layout().names();
 }
 
 Gaussian ReacherTask::initial_policy() const {
-  const int D = parameter_dim(), B = options_.basis;
-  Vec mean = Vec::Zero(D), var(D);
-  for (int j = 0; j < options_.links; ++j) {
-    for (int b = 0; b < B; ++b) var[j * (B + 1) + b] = options_.initial_weight_std * options_.initial_weight_std;
-    mean[j * (B + 1) + B] = options_.initial_goal[j];
-    var[j * (B + 1) + B] = options_.initial_goal_std * options_.initial_goal_std;
-  }
-  return Gaussian(mean, var.asDiagonal());
+  return layout().initial_policy(options_.initial_goal, options_.initial_goal_std, options_.initial_weight_std);
 }
 
 JointTrajectory ReacherTask::joint_trajectory(const Vec& theta) const {
-  const int J = options_.links, B = options_.basis;
-  DmpParameters p;
-  p.weights.resize(J, B);
-  p.goal.resize(J);
-  for (int j = 0; j < J; ++j) {
-    p.weights.row(j) = theta.segment(j * (B + 1), B).transpose();
-    p.goal[j] = theta[j * (B + 1) + B];
-  }
-  return dmp_.rollout(p, start_, options_.steps);
+  return dmp_.rollout(layout().parameters(theta), start_, options_.steps);
 }
 
 std::vector<Eigen::Vector2d> ReacherTask::forward_kinematics(const Vec& q) const {
-  std::vector<Eigen::Vector2d> pts{Eigen::Vector2d::Zero()};
-  double angle = 0.0;
-  for (int j = 0; j < options_.links; ++j) {
-    angle += q[j];
-    pts.push_back(pts.back() + options_.link_length * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
-  }
-  return pts;
+  return planar_chain(q, link_lengths_);
 }
 
 Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep_trace) const {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/dmp/dmp.hpp"
+#include "engine/tasks/planar_arm.hpp"
 #include "engine/tasks/reacher/reacher_trace.hpp"
 #include "engine/tasks/task.hpp"
 
@@ -73,6 +74,7 @@ class ReacherTask final : public Task {
 
   const ReacherOptions& reacher_options() const { return options_; }
   // The DMP joint trajectory for theta (relative joint angles).
+  JointDmpLayout layout() const { return {options_.links, options_.basis}; }
   JointTrajectory joint_trajectory(const Vec& theta) const;
   // Joint positions (base, end of link 1, ..., end effector) for relative joint angles q.
   std::vector<Eigen::Vector2d> forward_kinematics(const Vec& q) const;
@@ -81,6 +83,7 @@ class ReacherTask final : public Task {
   ReacherOptions options_;
   Dmp dmp_;
   Vec start_;
+  Vec link_lengths_;  // every link options_.link_length long
   std::vector<OutcomeSpace> spaces_;
 };
 
