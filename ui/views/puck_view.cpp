@@ -62,11 +62,14 @@ void draw_arm(DrawList& dl, const PuckTrace& t, int step) {
 }  // namespace
 
 Camera2D PuckView::default_camera(const PuckSceneData& data, const Rect& panel) {
+  return table_camera(data.samples.empty() ? nullptr : &data.samples.front(), panel);
+}
+
+Camera2D PuckView::table_camera(const PuckTrace* t, const Rect& panel) {
   Eigen::Vector2d lo(-0.5, -1.0), hi(3.0, 1.0);
-  if (!data.samples.empty()) {
-    const PuckTrace& t = data.samples.front();
-    lo = t.table_lo.cwiseMin(Eigen::Vector2d::Zero());
-    hi = t.table_hi;
+  if (t) {
+    lo = t->table_lo.cwiseMin(Eigen::Vector2d::Zero());
+    hi = t->table_hi;
   }
   const Eigen::Vector2d margin = 0.05 * (hi - lo);
   return Camera2D::fit(plot_area(panel), lo - margin, hi + margin, true);

@@ -24,6 +24,8 @@ class PuckView {
  public:
   // The whole table with equal aspect in plot_area(panel).
   static Camera2D default_camera(const PuckSceneData& data, const Rect& panel);
+  // The same from one rollout's table (null: the default table), without the data.
+  static Camera2D table_camera(const PuckTrace* geometry, const Rect& panel);
   static void draw(DrawList& dl, const PuckSceneData& data, const Camera2D& cam, const Rect& panel,
                    const Font& font = default_font());
 };

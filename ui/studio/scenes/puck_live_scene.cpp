@@ -21,29 +21,42 @@ void puck_toolbar(AppState&) {
 }
 
 void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
-  ui::PuckSceneData d = snapshot_scene<ui::PuckSceneData, PuckTrace>(s);
+  // Puck traces are long (the slide: up to 700 steps), so the scene's data is copied out of the
+  // snapshot only when the picture is redrawn; the replay and the camera read the traces in place.
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<PuckTrace>(picked->rollout) : nullptr;
-  if (picked_trace) d.samples.push_back(*picked_trace);
-  const int sel = replayed_sample(st, static_cast<int>(d.samples.size()), picked_trace != nullptr);
-  const PuckTrace* replayed = sel >= 0 ? &d.samples[static_cast<std::size_t>(sel)] : nullptr;
-  d.show_paths = st.settings.overlay_samples;
-  d.animated = st.settings.replay || !st.settings.overlay_samples || picked_trace ? sel : -1;
-  d.step = replayed ? replay_step(st, static_cast<int>(replayed->puck.size()), replayed->dt) : -1;
+  std::vector<const PuckTrace*> traces;
+  if (s.last) {
+    for (const Rollout& r : s.last->rollouts) {
+      if (const PuckTrace* t = trace_as<PuckTrace>(r)) traces.push_back(t);
+    }
+  }
+  if (picked_trace) traces.push_back(picked_trace);
+  const int sel = replayed_sample(st, static_cast<int>(traces.size()), picked_trace != nullptr);
+  const PuckTrace* replayed = sel >= 0 ? traces[static_cast<std::size_t>(sel)] : nullptr;
+  const bool show_paths = st.settings.overlay_samples;
+  const int animated = st.settings.replay || !show_paths || picked_trace ? sel : -1;
+  const int step = replayed ? replay_step(st, static_cast<int>(replayed->puck.size()), replayed->dt) : -1;
 
   const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
-  const ui::Camera2D cam = ui::PuckView::default_camera(d, panel);
+  const ui::Camera2D cam = ui::PuckView::table_camera(traces.empty() ? nullptr : traces.front(), panel);
   if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && scene_outcomes(s)) {
     const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
     request_pick(st, s, cam.to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y)));
   }
 
   Key key;
-  key.add(w).add(h).add(d.show_paths).add(d.animated).add(d.step).add(picked_trace);
+  key.add(w).add(h).add(show_paths).add(animated).add(step).add(picked_trace);
   key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
   const std::uint64_t data = Key().add(&s).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
     const auto t0 = std::chrono::steady_clock::now();
+    ui::PuckSceneData d;
+    d.title = snapshot_title(s);
+    for (const PuckTrace* t : traces) d.samples.push_back(*t);
+    d.show_paths = show_paths;
+    d.animated = animated;
+    d.step = step;
     ui::DrawList dl;
     ui::PuckView::draw(dl, d, cam, panel);
     finish_plane_scene(st, s, dl, cam, 6.0f, st.scene, w, h, key.value(), data, t0);
