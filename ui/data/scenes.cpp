@@ -35,6 +35,10 @@ std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sam
   return mix_seed(mix_seed(trial_seed, static_cast<std::uint64_t>(iteration)), static_cast<std::uint64_t>(sample));
 }
 
+std::string run_scene_title(const RunData& run, int trial, int iteration, const std::string& caption) {
+  return run.label() + ": " + caption + ", iteration " + std::to_string(trial_samples(run, trial, iteration).iteration);
+}
+
 OutcomeViewData outcome_data(const RunData& run, int trial, int iteration) {
   const TrialSamples& ts = trial_samples(run, trial, iteration);
   const auto task = task_for_run(run);

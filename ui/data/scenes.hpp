@@ -42,4 +42,16 @@ std::vector<Trace> simulate_traces(const RunData& run, int trial, int iteration,
   return traces;
 }
 
+// "LABEL: CAPTION, iteration N": the title of a scene of `trial` at `iteration` (-1: the last).
+std::string run_scene_title(const RunData& run, int trial, int iteration, const std::string& caption);
+
+// A task's scene data (ReacherSceneData, ...) from a run: simulate_traces' traces and that title.
+template <class SceneData, class Trace>
+SceneData run_scene(const RunData& run, int trial, int iteration, const std::string& view, const std::string& caption) {
+  SceneData d;
+  d.samples = simulate_traces<Trace>(run, trial, iteration, view);
+  d.title = run_scene_title(run, trial, iteration, caption);
+  return d;
+}
+
 }  // namespace es::ui

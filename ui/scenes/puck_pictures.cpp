@@ -5,10 +5,7 @@
 namespace es::ui {
 
 PuckSceneData puck_scene(const RunData& run, int trial, int iteration) {
-  PuckSceneData d;
-  d.samples = simulate_traces<PuckTrace>(run, trial, iteration, "puck");
-  d.title = run.label() + ": puck paths, iteration " + std::to_string(trial_samples(run, trial, iteration).iteration);
-  return d;
+  return run_scene<PuckSceneData, PuckTrace>(run, trial, iteration, "puck", "puck paths");
 }
 
 namespace {

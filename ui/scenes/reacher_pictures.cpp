@@ -5,11 +5,7 @@
 namespace es::ui {
 
 ReacherSceneData reacher_scene(const RunData& run, int trial, int iteration) {
-  ReacherSceneData d;
-  d.samples = simulate_traces<ReacherTrace>(run, trial, iteration, "reacher");
-  d.title = run.label() + ": final arm configurations, iteration " +
-            std::to_string(trial_samples(run, trial, iteration).iteration);
-  return d;
+  return run_scene<ReacherSceneData, ReacherTrace>(run, trial, iteration, "reacher", "final arm configurations");
 }
 
 namespace {

@@ -6,10 +6,7 @@
 namespace es::ui {
 
 TableTennisSceneData table_tennis_scene(const RunData& run, int trial, int iteration) {
-  TableTennisSceneData d;
-  d.samples = simulate_traces<TableTennisTrace>(run, trial, iteration, "table-tennis");
-  d.title = run.label() + ": ball paths, iteration " + std::to_string(trial_samples(run, trial, iteration).iteration);
-  return d;
+  return run_scene<TableTennisSceneData, TableTennisTrace>(run, trial, iteration, "table-tennis", "ball paths");
 }
 
 namespace {
@@ -21,8 +18,7 @@ void draw_ball_paths(DrawList& dl, const RunData& run, int trial, int iteration,
 
 void draw_table_top(DrawList& dl, const RunData& run, int trial, int iteration, const Rect& panel) {
   TableTennisSceneData d = table_tennis_scene(run, trial, iteration);
-  d.title =
-      run.label() + ": landing points, iteration " + std::to_string(trial_samples(run, trial, iteration).iteration);
+  d.title = run_scene_title(run, trial, iteration, "landing points");
   TableTopView::draw(dl, d, TableTopView::default_camera(d, panel), panel);
 }
 

@@ -20,12 +20,14 @@ Eigen::Vector2f v2(const Eigen::Vector2d& p) {
   return p.cast<float>();
 }
 
-int clamp_step(const std::vector<Eigen::Vector2d>& path, int step) {
+// Step `step` (-1: the last) of a per-step array, clamped to its last entry.
+template <class PerStep>
+int clamp_step(const PerStep& path, int step) {
   const int last = static_cast<int>(path.size()) - 1;
   return step < 0 ? last : std::min(step, last);
 }
 
-void draw_table(DrawList& dl, const PuckTrace& t, float px) {
+void draw_table(DrawList& dl, const PuckTrace& t) {
   dl.rect_filled(static_cast<float>(t.table_lo.x()), static_cast<float>(t.table_lo.y()),
                  static_cast<float>(t.table_hi.x()), static_cast<float>(t.table_hi.y()), kTable);
   dl.rect_outline(static_cast<float>(t.table_lo.x()), static_cast<float>(t.table_lo.y()),
@@ -38,13 +40,11 @@ void draw_table(DrawList& dl, const PuckTrace& t, float px) {
     const float y = y0 + (y1 - y0) * static_cast<float>(k) / 3.0f;
     dl.line(Eigen::Vector2f(x0, y), Eigen::Vector2f(x1, y), kGoal.with_alpha(160), 1.0f);
   }
-  (void)px;
 }
 
 void draw_arm(DrawList& dl, const PuckTrace& t, int step) {
   if (t.joints.empty()) return;
-  const int k =
-      std::min(step < 0 ? static_cast<int>(t.joints.size()) - 1 : step, static_cast<int>(t.joints.size()) - 1);
+  const int k = clamp_step(t.joints, step);
   const auto& q = t.joints[static_cast<std::size_t>(k)];
   for (std::size_t i = 1; i < q.size(); ++i) dl.line(v2(q[i - 1]), v2(q[i]), kArm, 5.0f);
   for (const auto& j : q) dl.point(v2(j), colors::kWhite, 7.0f, kArm);
@@ -79,8 +79,7 @@ void PuckView::draw(DrawList& dl, const PuckSceneData& data, const Camera2D& cam
   dl.begin_overlay(panel);
   draw_grid(dl, cam);
   dl.begin_layer(cam.transform(), cam.viewport);
-  const float px = static_cast<float>(1.0 / cam.pixels_per_unit.x());
-  if (!data.samples.empty()) draw_table(dl, data.samples.front(), px);
+  if (!data.samples.empty()) draw_table(dl, data.samples.front());
   if (data.show_paths) {
     // Faint paths so that where many samples agree the overlay gets dark.
     const auto alpha = static_cast<std::uint8_t>(std::clamp(900.0 / (data.samples.size() + 8.0), 28.0, 200.0));
