@@ -89,16 +89,18 @@ void render_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) {
   ui::TableTennisSceneData tt;
   tt.samples = traces<TableTennisTrace>("table-tennis");
   tt.title = "table tennis, 50 samples";
-  report(
-      out, "table-tennis", renderer,
-      [&] {
-        ui::DrawList dl;
-        ui::TableTennisView::draw(dl, tt, ui::TableTennisView::default_camera(frame), frame);
-        return dl;
-      },
-      o, f);
+  const auto table_tennis = [&] {
+    ui::DrawList dl;
+    ui::TableTennisView::draw(dl, tt, ui::TableTennisView::default_camera(frame), frame);
+    return dl;
+  };
+  report(out, "table-tennis", renderer, table_tennis, o, f);
   out << "render: 2-D views 1 sample (antialiased in the shaders), 3-D views " << renderer.target().samples()
-      << "x MSAA\n";
+      << "x MSAA (export's default, the live window's)\n";
+  // `figures` draws the 3-D scene with multisampling (print quality): its cost, same run.
+  ui::OffscreenRenderer print(ui::OffscreenRenderer::kPrintSamples);
+  report(out, "table-tennis-print", print, table_tennis, o, f);
+  out << "render: table-tennis-print: " << print.target().samples() << "x MSAA (`figures`)\n";
 }
 
 }  // namespace es::app::bench

@@ -16,7 +16,7 @@ void add_export_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Render one view of a run directory to a PNG file (no display needed)");
   struct Options {
     std::string run, view, size = "1280x720", out;
-    int iteration = -1, trial = 0;
+    int iteration = -1, trial = 0, msaa = 1;
     bool frames = false;
     std::string gl = ui::default_headless_backend();
   };
@@ -29,6 +29,10 @@ void add_export_command(CLI::App& app) {
                   "iteration to show: the last (default) or one `run --keep-last/--record-every` kept");
   cmd->add_option("--trial", o->trial, "trial whose samples to show")->capture_default_str();
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT in pixels")->capture_default_str();
+  cmd->add_option("--msaa", o->msaa,
+                  "samples per pixel for 3-D views (their mesh edges; lines and text are antialiased anyway)")
+      ->check(CLI::IsMember({1, 2, 4, 8}))
+      ->capture_default_str();
   cmd->add_flag("--frames", o->frames,
                 "one PNG per kept iteration: --out is a directory of frame_00000.png ... and frames.csv");
   cmd->add_option("--out", o->out, "PNG file to write (atomically); with --frames, the directory (written whole)")
@@ -48,7 +52,7 @@ void add_export_command(CLI::App& app) {
     }
     const ui::RunData run = ui::load_run(o->run);
     if (o->view.empty()) r.view = o->view = ui::default_view(run.task);
-    ui::OffscreenRenderer renderer(4, o->gl);
+    ui::OffscreenRenderer renderer(o->msaa, o->gl);
     if (o->frames) {
       const std::vector<int> drawn = ui::export_frames(renderer, run, r, o->out);
       std::cout << "wrote " << drawn.size() << " frames of " << o->view << " (iterations " << drawn.front() << ".."

@@ -42,7 +42,7 @@ void add_figures_command(CLI::App& app) {
       throw InputError("--out " + *out + " cannot be made a directory" + (ec ? ": " + ec.message() : std::string()));
     }
     check_writable_file(std::filesystem::path(*out) / "fig.png", "--out");
-    ui::OffscreenRenderer renderer(4, *gl);
+    ui::OffscreenRenderer renderer(ui::OffscreenRenderer::kPrintSamples, *gl);
     if (!data.empty()) {
       for (const auto& path : ui::write_figures(renderer, data, *out)) std::cout << "wrote " << path.string() << "\n";
     }

@@ -1,5 +1,6 @@
 #include "ui/draw/debug_draw.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 #include "ui/gl/gl.hpp"
@@ -17,7 +18,7 @@ void attrib(GLuint index, GLint size, GLenum type, bool normalized, GLsizei stri
 }  // namespace
 
 DebugDraw::DebugDraw(const Font& font)
-    : line_("line.vert.glsl", "line.geom.glsl", "line.frag.glsl"),
+    : line_("line.vert.glsl", "", "line.frag.glsl"),
       point_("point.vert.glsl", "point.geom.glsl", "point.frag.glsl"),
       mesh_("mesh.vert.glsl", "", "mesh.frag.glsl"),
       text_("text.vert.glsl", "", "text.frag.glsl") {
@@ -38,6 +39,7 @@ DebugDraw::DebugDraw(const Font& font)
 }
 
 DebugDraw::~DebugDraw() {
+  glDeleteBuffers(1, &line_indices_);
   for (Batch* b : {&lines_, &points_, &meshes_, &texts_}) {
     glDeleteBuffers(1, &b->vbo);
     glDeleteVertexArrays(1, &b->vao);
@@ -53,10 +55,14 @@ DebugDraw::Batch DebugDraw::make_batch(int kind) {
   glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
   switch (kind) {
     case kLine: {
-      const GLsizei s = sizeof(LineVertex);
-      attrib(0, 3, GL_FLOAT, false, s, offsetof(LineVertex, x));
-      attrib(1, 4, GL_UNSIGNED_BYTE, true, s, offsetof(LineVertex, color));
-      attrib(2, 1, GL_FLOAT, false, s, offsetof(LineVertex, width));
+      const GLsizei s = sizeof(LineCorner);
+      attrib(0, 3, GL_FLOAT, false, s, offsetof(LineCorner, x0));
+      attrib(1, 3, GL_FLOAT, false, s, offsetof(LineCorner, x1));
+      attrib(2, 4, GL_UNSIGNED_BYTE, true, s, offsetof(LineCorner, color));
+      attrib(3, 1, GL_FLOAT, false, s, offsetof(LineCorner, half_width));
+      attrib(4, 1, GL_FLOAT, false, s, offsetof(LineCorner, corner));
+      glGenBuffers(1, &line_indices_);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_indices_);  // part of the vertex array's state
       break;
     }
     case kPoint: {
@@ -91,6 +97,35 @@ void DebugDraw::upload(Batch& b, const void* data, std::size_t bytes) {
   glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
   // Orphan the old storage so the driver need not wait for the previous frame's draws.
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STREAM_DRAW);
+}
+
+void DebugDraw::draw_lines(const std::vector<LineVertex>& lines) {
+  const std::size_t segments = lines.size() / 2;
+  line_corners_.resize(4 * segments);
+  for (std::size_t k = 0; k < segments; ++k) {
+    const LineVertex& a = lines[2 * k];
+    const LineVertex& b = lines[2 * k + 1];
+    const float half_width = 0.5f * std::max(a.width, b.width);
+    for (int i = 0; i < 4; ++i) {
+      const std::uint32_t color = i < 2 ? a.color : b.color;
+      line_corners_[4 * k + i] = {a.x, a.y, a.z, b.x, b.y, b.z, color, half_width, static_cast<float>(i)};
+    }
+  }
+  upload(lines_, line_corners_.data(), line_corners_.size() * sizeof(LineCorner));
+  if (segments > line_index_segments_) {
+    // Two triangles per quad, in the order of the strip the geometry shader emitted.
+    const std::size_t capacity = std::max<std::size_t>(2 * line_index_segments_, segments);
+    std::vector<GLuint> indices(6 * capacity);
+    for (std::size_t k = 0; k < capacity; ++k) {
+      const GLuint v = static_cast<GLuint>(4 * k);
+      const GLuint quad[6] = {v, v + 1, v + 2, v + 2, v + 1, v + 3};
+      std::copy(quad, quad + 6, indices.begin() + static_cast<std::ptrdiff_t>(6 * k));
+    }
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+                 GL_STATIC_DRAW);
+    line_index_segments_ = capacity;
+  }
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(6 * segments), GL_UNSIGNED_INT, nullptr);
 }
 
 void DebugDraw::draw(const DrawList& dl, int frame_w, int frame_h) {
@@ -128,8 +163,7 @@ void DebugDraw::draw(const DrawList& dl, int frame_w, int frame_h) {
       line_.use();
       line_.set("u_transform", l.transform);
       line_.set("u_viewport", viewport);
-      upload(lines_, l.lines.data(), l.lines.size() * sizeof(LineVertex));
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(l.lines.size()));
+      draw_lines(l.lines);
     }
     if (!l.points.empty()) {
       point_.use();

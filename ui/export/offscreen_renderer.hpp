@@ -14,9 +14,13 @@ namespace es::ui {
 
 class OffscreenRenderer {
  public:
-  // `samples` applies to draw lists with 3-D (depth-tested) layers, whose triangle edges need
-  // multisampling; 2-D figures are drawn with one sample since their shaders antialias.
-  explicit OffscreenRenderer(int samples = 4, const std::string& backend = default_headless_backend());
+  // `samples` applies to draw lists with 3-D (depth-tested) layers, where only the meshes'
+  // silhouettes alias without multisampling (the line, point and text shaders antialias by
+  // distance). One sample is the default: llvmpipe's 4x MSAA makes the table tennis scene 2.9x
+  // slower (84 against 29 ms at 1280x720, most of it vertex and setup work on the calling
+  // thread); `figures` asks for kPrintSamples.
+  static constexpr int kPrintSamples = 4;
+  explicit OffscreenRenderer(int samples = 1, const std::string& backend = default_headless_backend());
   ~OffscreenRenderer();
 
   // Draws without reading back (for timing); the result stays in target().

@@ -57,8 +57,10 @@ struct AppState {
 
   // Pictures (need the GL context the app was created in).
   std::unique_ptr<ui::DebugDraw> debug_draw;
-  // 2-D pictures antialias in their shaders (one sample); the 3-D table tennis scene needs MSAA.
-  ViewCanvas scene{1}, scene_3d{2}, outcomes{1}, curves{1};
+  // Every picture is drawn with one sample: lines, points and text antialias in their shaders,
+  // and MSAA for the 3-D scene's mesh edges made its redraw 8x slower on the UI thread
+  // under llvmpipe (about 50 against 6 ms of calling-thread work per redraw, measured).
+  ViewCanvas scene{1}, scene_3d{1}, outcomes{1}, curves{1};
   AsyncDrawList outcomes_job;  // declared after the canvases: joined before they go
   // Pictures are redrawn for new snapshots at most this often (see ViewCanvas::due).
   double live_redraw_interval = 1.0 / 15.0;

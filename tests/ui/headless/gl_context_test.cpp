@@ -34,7 +34,7 @@ TEST(HeadlessContext, ReportsTheBackendItWasAskedFor) {
 
 TEST(ShaderSources, EveryShaderIsEmbedded) {
   EXPECT_GE(shader_sources().size(), 9u);
-  EXPECT_NE(shader_source("line.geom.glsl").find("#version 330 core"), std::string_view::npos);
+  EXPECT_NE(shader_source("point.geom.glsl").find("#version 330 core"), std::string_view::npos);
   EXPECT_THROW(shader_source("missing.glsl"), std::runtime_error);
 }
 
