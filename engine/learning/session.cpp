@@ -11,6 +11,7 @@
 #include "engine/core/error.hpp"
 #include "engine/core/json_options.hpp"
 #include "engine/core/limits.hpp"
+#include "engine/core/thread_priority.hpp"
 #include "engine/tasks/task_registry.hpp"
 
 namespace es {
@@ -25,9 +26,23 @@ LearningSession::LearningSession(ExperimentConfig config, bool start_paused)
     : config_(std::move(config)), paused_(start_paused) {
   config_.validate();
   rebuild_learner();
-  pool_ = std::make_unique<ThreadPool>(static_cast<std::size_t>(config_.threads));
+  start_threads();
+}
+
+namespace {
+// The learner's threads run in the background of the window (engine/core/thread_priority.hpp).
+std::thread background_thread(std::function<void()> body) {
+  return std::thread([body = std::move(body)] {
+    run_calling_thread_in_background();
+    body();
+  });
+}
+}  // namespace
+
+void LearningSession::start_threads() {
+  pool_ = std::make_unique<ThreadPool>(static_cast<std::size_t>(config_.threads), background_thread);
   publish(std::nullopt, {});
-  thread_ = std::thread([this] { run(); });
+  thread_ = background_thread([this] { run(); });
 }
 
 LearningSession::~LearningSession() {
@@ -483,9 +498,7 @@ LearningSession::LearningSession(const nlohmann::json& saved, bool start_paused,
   } catch (const nlohmann::json::exception& e) {
     throw InputError(context + " is broken: " + e.what());
   }
-  pool_ = std::make_unique<ThreadPool>(static_cast<std::size_t>(config_.threads));
-  publish(std::nullopt, {});
-  thread_ = std::thread([this] { run(); });
+  start_threads();
 }
 
 void LearningSession::publish(std::optional<IterationResult> last, std::vector<std::string> messages) {

@@ -96,6 +96,8 @@ class LearningSession {
   bool wait_for_iteration(int n, std::chrono::milliseconds timeout) const;
 
  private:
+  // The learner thread and its rollout pool, both below the window's priority.
+  void start_threads();
   void run();
   template <class F>
   void command(F&& f);

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <thread>
 #include <vector>
 
 // glad is the only GL header: GLFW must not pull in the system's GL/gl.h.
@@ -18,6 +20,7 @@
 #include "ui/gl/gl_loader.hpp"
 #include "ui/studio/config_dir.hpp"
 #include "ui/studio/frame_stats.hpp"
+#include "ui/studio/learner_set.hpp"
 
 namespace es::studio {
 
@@ -53,6 +56,29 @@ ui::Image read_back_buffer(int w, int h) {
   for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // the window is opaque
   return img;
 }
+
+// Iterations per second of the active learner over the measured frames (the benchmark compares
+// it with the same learner headless).
+class LearnerRate {
+ public:
+  void start(App& app) {
+    t0_ = std::chrono::steady_clock::now();
+    iteration0_ = app.learners().active_snapshot()->iteration;
+  }
+  std::string report(App& app) const {
+    const auto s = app.learners().active_snapshot();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const int done = s->iteration - iteration0_;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "learner: %d iterations (%d to %d) in %.2f s = %.2f per second, %d threads", done,
+                  iteration0_, s->iteration, seconds, seconds > 0 ? done / seconds : 0.0, s->config.threads);
+    return buf;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  int iteration0_ = 0;
+};
 
 }  // namespace
 
@@ -93,8 +119,13 @@ int run_window(WindowOptions o) {
       App app(std::move(o.app));
       glfwSetWindowUserPointer(window, &app);
       FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); buffer swap
+      using seconds = std::chrono::duration<double>;
+      const seconds active_period(1.0 / std::max(o.max_fps, 1)), idle_period(1.0 / std::max(o.idle_fps, 1));
+      auto last_input = std::chrono::steady_clock::now();
+      LearnerRate learner_rate;
       for (int frame = 0; !glfwWindowShouldClose(window) && !app.quit_requested(); ++frame) {
         const auto t0 = std::chrono::steady_clock::now();
+        if (frame == o.warmup_frames) learner_rate.start(app);
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
@@ -134,11 +165,23 @@ int run_window(WindowOptions o) {
           swap_stats.add(ms_d(t1 - ts).count());
         }
         if (last) break;
+        if (o.vsync) {
+          const auto now = std::chrono::steady_clock::now();
+          const auto next = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     now - last_input < seconds(1.0) ? active_period : idle_period);
+          if (now < next) {
+            glfwWaitEventsTimeout(seconds(next - now).count());
+            // Woken before the deadline: input arrived (its callbacks have queued it for ImGui).
+            const auto woke = std::chrono::steady_clock::now();
+            if (woke + std::chrono::milliseconds(1) < next) last_input = woke;
+          }
+        }
       }
       if (o.report_frame_times) {
         std::cout << stats.report() << "\n  of which app.frame() (panels, pictures): median "
                   << build_stats.percentile(50) << " ms, p95 " << build_stats.percentile(95) << " ms; swap: median "
-                  << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95) << " ms" << std::endl;
+                  << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95) << " ms\n"
+                  << learner_rate.report(app) << std::endl;
       }
       glfwSetWindowUserPointer(window, nullptr);
     }
