@@ -46,9 +46,10 @@ void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   }
 
   Key key;
-  key.add(w).add(h).add(show_paths).add(animated).add(step).add(picked_trace);
+  key.add(w).add(h).add(show_paths).add(animated).add(picked_trace);
   key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
-  const std::uint64_t data = Key().add(&s).value();
+  // The replay advances at the live redraw rate (as data), not in every frame.
+  const std::uint64_t data = Key().add(&s).add(step).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
     const auto t0 = std::chrono::steady_clock::now();
     ui::PuckSceneData d;

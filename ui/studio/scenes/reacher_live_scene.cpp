@@ -123,12 +123,13 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   }
 
   Key key;
-  key.add(w).add(h).add(d.overlay_final).add(d.animated).add(d.step).add(st.editor.selected());
+  key.add(w).add(h).add(d.overlay_final).add(d.animated).add(st.editor.selected());
   key.add(st.editor.target()).add(picked_trace);
   // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane.
   key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
-  const std::uint64_t data = Key().add(&s).value();
+  // The replay advances at the live redraw rate (as data), not in every frame.
+  const std::uint64_t data = Key().add(&s).add(d.step).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
     const auto t0 = std::chrono::steady_clock::now();
     ui::DrawList dl;
