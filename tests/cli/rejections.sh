@@ -75,6 +75,8 @@ expect 2 "bad size" -- export --run r --out x.png --size 4294967312x720
 expect 2 "bad size" -- export --run r --out x.png --size 100x0
 expect 2 "bad size" -- export --run r --out x.png --size 1e3x720
 expect 2 "bad size" -- export --run r --out x.png --size 1280x720x3
+expect 2 "--msaa" -- export --run r --out x.png --msaa 3
+expect 2 "--msaa" -- export --run r --out x.png --msaa -4294967292
 expect 2 "bad size" -- gui --size 100000x100000
 expect 2 "bad size" -- gui --size 200x100
 expect 2 "'threads'" -- gui --threads 100000
