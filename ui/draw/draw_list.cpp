@@ -51,13 +51,58 @@ void DrawList::line(const Eigen::Vector2f& a, const Eigen::Vector2f& b, Color c,
   line(Eigen::Vector3f(a.x(), a.y(), 0), Eigen::Vector3f(b.x(), b.y(), 0), c, width);
 }
 
+namespace {
+// Where `p` lands in the layer's viewport, in pixels (false if behind the eye or no viewport).
+bool layer_pixel(const Layer& l, const Eigen::Vector3f& p, Eigen::Vector2f& out) {
+  if (l.viewport.w <= 0 || l.viewport.h <= 0) return false;
+  const Eigen::Vector4f c = l.transform * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+  if (!(c.w() > 1e-6f)) return false;
+  out = Eigen::Vector2f(c.x() / c.w() * 0.5f * l.viewport.w, c.y() / c.w() * 0.5f * l.viewport.h);
+  return true;
+}
+
+template <class P>
+Eigen::Vector3f lift(const P& p) {
+  if constexpr (P::RowsAtCompileTime == 2) {
+    return Eigen::Vector3f(p.x(), p.y(), 0.0f);
+  } else {
+    return p;
+  }
+}
+
+// A polyline's points closer than kMinPolylineStep pixels to the last point kept are left out
+// (the last point always stays): a puck slide or a ball path sampled at the physics rate has
+// hundreds of steps under a pixel long, and every segment is two triangles for the software
+// rasteriser to set up on the calling thread. The drawn line moves by well under a pixel.
+constexpr float kMinPolylineStep = 1.0f;
+
+template <class P>
+void add_polyline(DrawList& dl, const std::vector<P>& p, Color c, float width, bool closed) {
+  if (p.size() < 2) return;
+  const Layer& l = dl.layer();
+  Eigen::Vector3f kept = lift(p.front());
+  Eigen::Vector2f kept_px;
+  bool kept_on_screen = layer_pixel(l, kept, kept_px);
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const Eigen::Vector3f q = lift(p[i]);
+    Eigen::Vector2f q_px;
+    const bool on_screen = layer_pixel(l, q, q_px);
+    const bool last = i + 1 == p.size();
+    if (!last && on_screen && kept_on_screen && (q_px - kept_px).norm() < kMinPolylineStep) continue;
+    dl.line(kept, q, c, width);
+    kept = q;
+    kept_px = q_px;
+    kept_on_screen = on_screen;
+  }
+  if (closed && p.size() > 2) dl.line(lift(p.back()), lift(p.front()), c, width);
+}
+}  // namespace
+
 void DrawList::polyline(const std::vector<Eigen::Vector3f>& p, Color c, float width, bool closed) {
-  for (std::size_t i = 1; i < p.size(); ++i) line(p[i - 1], p[i], c, width);
-  if (closed && p.size() > 2) line(p.back(), p.front(), c, width);
+  add_polyline(*this, p, c, width, closed);
 }
 void DrawList::polyline(const std::vector<Eigen::Vector2f>& p, Color c, float width, bool closed) {
-  for (std::size_t i = 1; i < p.size(); ++i) line(p[i - 1], p[i], c, width);
-  if (closed && p.size() > 2) line(p.back(), p.front(), c, width);
+  add_polyline(*this, p, c, width, closed);
 }
 
 void DrawList::point(const Eigen::Vector3f& p, Color c, float size, Color outline) {

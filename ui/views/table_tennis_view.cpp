@@ -104,14 +104,13 @@ void TableTennisView::draw(DrawList& dl, const TableTennisSceneData& d, const Or
       const int hit_index = t.hit ? std::clamp(static_cast<int>(std::lround(t.hit_time / t.dt)), 0,
                                                static_cast<int>(t.ball_path.size()) - 1)
                                   : static_cast<int>(t.ball_path.size()) - 1;
-      for (int i = 1; i <= hit_index; ++i) {
-        dl.line(f(t.ball_path[static_cast<std::size_t>(i - 1)]), f(t.ball_path[static_cast<std::size_t>(i)]),
-                kIncoming.with_alpha(140), 1.8f);
+      std::vector<Eigen::Vector3f> incoming, returned;
+      for (int i = 0; i <= hit_index; ++i) incoming.push_back(f(t.ball_path[static_cast<std::size_t>(i)]));
+      for (std::size_t i = static_cast<std::size_t>(hit_index); i < t.ball_path.size(); ++i) {
+        returned.push_back(f(t.ball_path[i]));
       }
-      const Color c = returned_path_color(t).with_alpha(170);
-      for (std::size_t i = static_cast<std::size_t>(hit_index) + 1; i < t.ball_path.size(); ++i) {
-        dl.line(f(t.ball_path[i - 1]), f(t.ball_path[i]), c, 1.8f);
-      }
+      dl.polyline(incoming, kIncoming.with_alpha(140), 1.8f);
+      dl.polyline(returned, returned_path_color(t).with_alpha(170), 1.8f);
       hits += t.hit ? 1 : 0;
       if (t.landed) {
         ++landed;
