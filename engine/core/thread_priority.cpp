@@ -19,10 +19,10 @@ int calling_thread_nice() {
   return getpriority(PRIO_PROCESS, calling_thread_id());
 }
 
-bool run_calling_thread_in_background() {
+bool run_calling_thread_in_background(int nice) {
   const int now = calling_thread_nice();
-  if (now >= kBackgroundNice) return true;  // already there (a worker started by a background thread)
-  return setpriority(PRIO_PROCESS, calling_thread_id(), kBackgroundNice) == 0;
+  if (now >= nice) return true;  // already there (a worker started by a background thread)
+  return setpriority(PRIO_PROCESS, calling_thread_id(), nice) == 0;
 }
 
 }  // namespace es

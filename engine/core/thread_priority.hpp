@@ -5,11 +5,13 @@
 // behind two busy rollout threads), and an interactive window is what a user feels.
 namespace es {
 
-// The calling thread's nice value rises by kBackgroundNice (Linux schedules threads, not
-// processes, so this leaves the rest of the process alone). Returns false if the system
-// refused; the thread then runs at its old priority, which is only slower, never wrong.
+// The calling thread's nice value rises to `nice` (Linux schedules threads, not processes, so
+// this leaves the rest of the process alone; threads it starts later inherit it). Returns false
+// if the system refused; the thread then runs at its old priority, which is only slower, never
+// wrong. The learner runs at kBackgroundNice; the window's picture thread between it and the
+// UI thread (ui/studio/picture_thread.hpp).
 inline constexpr int kBackgroundNice = 10;
-bool run_calling_thread_in_background();
+bool run_calling_thread_in_background(int nice = kBackgroundNice);
 
 // The calling thread's nice value (for tests).
 int calling_thread_nice();

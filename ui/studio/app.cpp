@@ -63,7 +63,8 @@ void setup_imgui_style(float font_size) {
 }
 
 App::App(AppOptions options)
-    : st_(std::make_unique<AppState>(std::move(options.config), options.start_paused, std::move(options.settings))) {
+    : st_(std::make_unique<AppState>(std::move(options.config), options.start_paused, std::move(options.settings),
+                                     std::move(options.picture_context))) {
   if (!options.session.empty()) {
     st_->session_path = options.session;
     load_session(*st_);

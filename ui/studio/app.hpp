@@ -10,6 +10,7 @@
 
 #include "engine/learning/experiment_config.hpp"
 #include "ui/studio/app_settings.hpp"
+#include "ui/studio/picture_thread.hpp"
 
 namespace es::studio {
 
@@ -24,6 +25,9 @@ struct AppOptions {
   // A session file to open at start (gui --session), as the Load button would: a broken one is
   // reported in the log and the app keeps the learner built from `config`.
   std::string session;
+  // Makes a GL context current on the picture thread (the window gives a hidden one); empty:
+  // pictures are drawn on the UI thread, in its context (headless tests).
+  PictureThread::ContextFactory picture_context;
 };
 
 // Style and fonts for the ImGui context (call once after CreateContext, before the first frame).

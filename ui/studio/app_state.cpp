@@ -13,9 +13,15 @@ void Requested::settle(const Snapshot& s) {
   if (algorithm && *algorithm == s.config.algorithm) algorithm.reset();
 }
 
-AppState::AppState(ExperimentConfig config, bool start_paused, AppSettings s)
+AppState::AppState(ExperimentConfig config, bool start_paused, AppSettings s,
+                   PictureThread::ContextFactory picture_context)
     : settings(std::move(s)), learners(config, start_paused), seed(config.seed), paused(start_paused) {
   debug_draw = std::make_unique<ui::DebugDraw>();
+  if (picture_context) {
+    pictures = std::make_unique<PictureThread>(std::move(picture_context));
+    for (ViewCanvas* c : {&scene, &scene_3d, &outcomes, &curves, &tradeoff_canvas})
+      c->use_picture_thread(pictures.get());
+  }
   if (settings.rate_cap > 0) learners.set_rate_limit(settings.rate_cap);
 }
 

@@ -17,6 +17,7 @@
 #include "ui/studio/app_settings.hpp"
 #include "ui/studio/async_draw.hpp"
 #include "ui/studio/learner_set.hpp"
+#include "ui/studio/picture_thread.hpp"
 #include "ui/studio/rank_state.hpp"
 #include "ui/studio/reacher_editor.hpp"
 #include "ui/studio/skills_state.hpp"
@@ -47,7 +48,8 @@ struct LogLine {
 };
 
 struct AppState {
-  AppState(ExperimentConfig config, bool start_paused, AppSettings s);
+  AppState(ExperimentConfig config, bool start_paused, AppSettings s,
+           PictureThread::ContextFactory picture_context = {});
 
   AppSettings settings;
   LearnerSet learners;
@@ -55,7 +57,9 @@ struct AppState {
   std::uint64_t seed = 1;
   bool paused = false;
 
-  // Pictures (need the GL context the app was created in).
+  // Pictures (need the GL context the app was created in), drawn on the picture thread when
+  // the platform gave it a context (ui/studio/picture_thread.hpp), else here.
+  std::unique_ptr<PictureThread> pictures;
   std::unique_ptr<ui::DebugDraw> debug_draw;
   // Every picture is drawn with one sample: lines, points and text antialias in their shaders,
   // and MSAA for the 3-D scene's mesh edges made its redraw 8x slower on the UI thread

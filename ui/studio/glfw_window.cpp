@@ -57,6 +57,15 @@ ui::Image read_back_buffer(int w, int h) {
   return img;
 }
 
+// The picture thread's context: a hidden window's, made current on that thread. GLFW creates
+// windows on the main thread only; a context may be made current on any thread. The GL entry
+// points glad loaded dispatch to whichever context is current on the calling thread (GLVND).
+class HiddenWindowContext : public PictureContext {
+ public:
+  explicit HiddenWindowContext(GLFWwindow* window) { glfwMakeContextCurrent(window); }
+  ~HiddenWindowContext() override { glfwMakeContextCurrent(nullptr); }
+};
+
 // Iterations per second of the active learner over the measured frames (the benchmark compares
 // it with the same learner headless).
 class LearnerRate {
@@ -115,6 +124,15 @@ int run_window(WindowOptions o) {
     glfwSetKeyCallback(window, key_callback);
     ImGui_ImplGlfw_InitForOpenGL(window, /*install_callbacks=*/true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    // A second context for the picture thread, with the hints the window's had.
+    glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
+    GLFWwindow* hidden = glfwCreateWindow(16, 16, "pictures", nullptr, nullptr);
+    glfwMakeContextCurrent(window);  // creating a window may leave its context current
+    if (hidden) {
+      o.app.picture_context = [hidden] { return std::make_unique<HiddenWindowContext>(hidden); };
+    } else {
+      std::cerr << "warning: no second GL context; pictures are drawn on the UI thread\n";
+    }
     {
       App app(std::move(o.app));
       glfwSetWindowUserPointer(window, &app);
@@ -184,7 +202,8 @@ int run_window(WindowOptions o) {
                   << learner_rate.report(app) << std::endl;
       }
       glfwSetWindowUserPointer(window, nullptr);
-    }
+    }  // the app (and its picture thread) is gone before its context's window
+    if (hidden) glfwDestroyWindow(hidden);
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -142,17 +142,20 @@ void draw_outcome_panel(AppState& st) {
       }
     }
     if (show_sweep_point) others.push_back({sweep_point->outcomes, tradeoff_color()});
-    st.outcomes_job.start(
-        [d = std::move(d), fb, utility, others = std::move(others), panel, pick] {
-          const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
-          ui::DrawList dl;
-          if (utility) draw_utility(dl, *fb, cam);
-          ui::OutcomeView::draw(dl, d, cam, panel);
-          draw_others(dl, others, cam);
-          draw_pick(dl, pick, cam);
-          return dl;
-        },
-        view, data.value(), w, h);
+    auto build = [d = std::move(d), fb, utility, others = std::move(others), panel, pick] {
+      const ui::Camera2D cam = ui::OutcomeView::default_camera(d, panel);
+      ui::DrawList dl;
+      if (utility) draw_utility(dl, *fb, cam);
+      ui::OutcomeView::draw(dl, d, cam, panel);
+      draw_others(dl, others, cam);
+      draw_pick(dl, pick, cam);
+      return dl;
+    };
+    if (st.pictures) {  // the picture thread builds and draws it
+      st.outcomes.render_later(*st.debug_draw, std::move(build), w, h, view, data.value(), st.time);
+    } else {
+      st.outcomes_job.start(std::move(build), view, data.value(), w, h);
+    }
   }
   st.outcomes.image();
   st.remember("outcomes");

@@ -24,12 +24,15 @@ void curves_tab(AppState& st) {
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
   const std::uint64_t view = Key().add(st.learners.size()).value();
   if (st.curves.due(view, key.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ui::CurvesData data = curves_data(snaps);
-    ui::DrawList dl;
-    ui::CurvesView::draw(dl, data, ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
-    st.curves.render(*st.debug_draw, dl, w, h, view, key.value(), st.time);
-    st.curves.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    // Built on the picture thread from the (immutable, shared) snapshots.
+    st.curves.render_later(
+        *st.debug_draw,
+        [snaps, w, h] {
+          ui::DrawList dl;
+          ui::CurvesView::draw(dl, curves_data(snaps), ui::Rect{0, 0, static_cast<float>(w), static_cast<float>(h)});
+          return dl;
+        },
+        w, h, view, key.value(), st.time);
     st.data_redraw_done |= st.curves.last_redraw_was_data();
   }
   st.curves.image();

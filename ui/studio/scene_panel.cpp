@@ -26,14 +26,11 @@ void draw_scene_panel(AppState& st) {
 
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
-  // The image goes first (last frame's picture, same size unless resized) so that its rectangle
-  // is known for mouse handling; the picture is redrawn by the task's view if anything changed.
+  // The image goes first (the last finished picture, stretched to the panel while a resized one
+  // is drawn) so that its rectangle is known for mouse handling; the picture is redrawn by the
+  // task's view if anything changed.
   ViewCanvas& canvas = st.*scene.canvas;
-  if (canvas.ready() && canvas.width() == w && canvas.height() == h) {
-    canvas.image();
-  } else {
-    ImGui::Dummy(ImVec2(static_cast<float>(w), static_cast<float>(h)));
-  }
+  canvas.image(w, h);
   st.remember("scene");
   scene.view(st, s, w, h);
   ImGui::End();

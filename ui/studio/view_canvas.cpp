@@ -5,20 +5,53 @@
 #include <algorithm>
 
 #include "ui/gl/gl.hpp"
+#include "ui/studio/picture_thread.hpp"
 
 namespace es::studio {
 
+ViewCanvas::~ViewCanvas() {
+  if (shown_texture_) glDeleteTextures(1, &shown_texture_);
+}
+
+bool ViewCanvas::threaded() const {
+  return pictures_ && pictures_->failed().empty();
+}
+
 bool ViewCanvas::due(std::uint64_t view, std::uint64_t data, int w, int h, double now, double interval,
                      bool allow_data) const {
-  if (!target_ || w != target_->width() || h != target_->height() || view != view_) return true;
-  return allow_data && data != data_ && now - drawn_at_ >= std::max(interval, 3.0 * cost_);
+  if (asked_w_ == 0 || w != asked_w_ || h != asked_h_ || view != view_) return true;
+  return allow_data && data != data_ && now - drawn_at_ >= std::max(interval, 3.0 * std::max(cost_, thread_cost_));
+}
+
+void ViewCanvas::note_redraw(int& w, int& h, std::uint64_t view, std::uint64_t data, double now) {
+  w = std::max(w, 16);
+  h = std::max(h, 16);
+  last_was_data_ = asked_w_ != 0 && w == asked_w_ && h == asked_h_ && view == view_;
+  asked_w_ = w;
+  asked_h_ = h;
+  view_ = view;
+  data_ = data;
+  drawn_at_ = now;
+}
+
+void ViewCanvas::render_later(ui::DebugDraw& dd, std::function<ui::DrawList()> build, int w, int h, std::uint64_t view,
+                              std::uint64_t data, double now) {
+  if (!threaded()) {
+    render(dd, build(), w, h, view, data, now);
+    return;
+  }
+  note_redraw(w, h, view, data, now);
+  pictures_->submit(this, std::move(build), w, h);
 }
 
 void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h, std::uint64_t view, std::uint64_t data,
                         double now) {
-  w = std::max(w, 16);
-  h = std::max(h, 16);
-  last_was_data_ = target_ && w == target_->width() && h == target_->height() && view == view_;
+  note_redraw(w, h, view, data, now);
+  if (threaded()) {
+    pictures_->submit(
+        this, [dl] { return dl; }, w, h);
+    return;
+  }
   if (!target_) {
     target_ = std::make_unique<ui::FrameTarget>(w, h, samples_);
   } else if (w != target_->width() || h != target_->height()) {
@@ -28,16 +61,52 @@ void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h,
   dd.draw(dl, w, h);
   target_->resolve();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);  // the platform draws ImGui into the window next
-  view_ = view;
-  data_ = data;
-  drawn_at_ = now;
 }
 
-void ViewCanvas::image() const {
-  if (!target_) return;
-  const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_->texture()));
-  ImGui::Image(id, ImVec2(static_cast<float>(target_->width()), static_cast<float>(target_->height())), ImVec2(0, 1),
-               ImVec2(1, 0));
+void ViewCanvas::take_finished() {
+  if (!pictures_) return;
+  std::optional<PictureThread::Picture> p = pictures_->take(this);
+  if (!p) return;
+  thread_cost_ = p->seconds;
+  shown_ = std::move(p->image);
+  if (!shown_texture_) glGenTextures(1, &shown_texture_);
+  glBindTexture(GL_TEXTURE_2D, shown_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, shown_.width, shown_.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+               shown_.rgba.data());
+  // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+}
+
+void ViewCanvas::image(int width, int height) {
+  take_finished();
+  if (!target_ && shown_.width == 0) {  // nothing finished yet: keep the layout
+    ImGui::Dummy(
+        ImVec2(static_cast<float>(width > 0 ? width : asked_w_), static_cast<float>(height > 0 ? height : asked_h_)));
+    return;
+  }
+  const float w = static_cast<float>(width > 0 ? width : this->width());
+  const float h = static_cast<float>(height > 0 ? height : this->height());
+  if (target_ && !threaded()) {
+    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_->texture()));
+    ImGui::Image(id, ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));  // GL's rows start at the bottom
+  } else {
+    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(shown_texture_));
+    ImGui::Image(id, ImVec2(w, h));  // the thread's image is top row first
+  }
+}
+
+ui::Image ViewCanvas::read_pixels() const {
+  return target_ && !threaded() ? target_->read_pixels() : shown_;
+}
+
+int ViewCanvas::width() const {
+  return target_ && !threaded() ? target_->width() : shown_.width;
+}
+
+int ViewCanvas::height() const {
+  return target_ && !threaded() ? target_->height() : shown_.height;
 }
 
 }  // namespace es::studio

@@ -2,7 +2,9 @@
 // One panel's picture: a renderer FrameTarget that a DrawList is drawn into only when what it
 // shows changed (a new snapshot, a resize, an edit), then shown with ImGui::Image. Redrawing on
 // change rather than every frame keeps frame times low under llvmpipe.
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "ui/draw/debug_draw.hpp"
@@ -26,9 +28,18 @@ class Key {
   std::uint64_t h_ = 1469598103934665603ull;
 };
 
+class PictureThread;
+
 class ViewCanvas {
  public:
   explicit ViewCanvas(int samples = 1) : samples_(samples) {}
+  ~ViewCanvas();
+  ViewCanvas(const ViewCanvas&) = delete;
+  ViewCanvas& operator=(const ViewCanvas&) = delete;
+  // With a picture thread (the window), render() hands the draw list over and returns at once;
+  // the canvas shows its last finished picture until the new one arrives (image() takes it).
+  // Without one (headless tests), render() draws here, in the caller's context.
+  void use_picture_thread(PictureThread* pictures) { pictures_ = pictures; }
   // Whether to redraw now: at once for a new size or `view` (what the user changed: camera,
   // selection, replay step, edits), at most every `interval` seconds for new `data` (snapshots;
   // learners may publish hundreds per second, far more than anyone can read).
@@ -36,25 +47,40 @@ class ViewCanvas {
            bool allow_data = true) const;
   void render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h, std::uint64_t view, std::uint64_t data,
               double now);
+  // As render(), with the draw list built by `build` on the picture thread (here without one):
+  // `build` must own (or share immutably) everything it reads.
+  void render_later(ui::DebugDraw& dd, std::function<ui::DrawList()> build, int w, int h, std::uint64_t view,
+                    std::uint64_t data, double now);
   // Seconds the last redraw took (building its draw list included), measured by the caller:
   // data redraws keep to at most a third of the frames even when a picture is costly.
   void set_cost(double seconds) { cost_ = seconds; }
   // True if the last render() was for new data only (not a new size or view).
   bool last_redraw_was_data() const { return last_was_data_; }
-  double cost() const { return cost_; }
-  // ImGui::Image of the texture (GL's bottom-up rows flipped) at its pixel size.
-  void image() const;
-  bool ready() const { return target_ != nullptr; }
-  ui::Image read_pixels() const { return target_->read_pixels(); }
-  int width() const { return target_ ? target_->width() : 0; }
-  int height() const { return target_ ? target_->height() : 0; }
+  double cost() const { return std::max(cost_, thread_cost_); }
+  // ImGui::Image of the latest finished picture at its pixel size, or stretched to
+  // `width` x `height` (a picture drawn before a resize, shown until the new one is done).
+  void image(int width = 0, int height = 0);
+  // Whether a finished picture can be shown.
+  bool ready() const { return target_ != nullptr || shown_.width > 0; }
+  ui::Image read_pixels() const;
+  // The size of the picture shown.
+  int width() const;
+  int height() const;
 
  private:
+  bool threaded() const;
+  void note_redraw(int& w, int& h, std::uint64_t view, std::uint64_t data, double now);
+  void take_finished();
+
   int samples_;
-  std::unique_ptr<ui::FrameTarget> target_;
+  std::unique_ptr<ui::FrameTarget> target_;  // drawn here (no picture thread)
+  PictureThread* pictures_ = nullptr;
+  unsigned shown_texture_ = 0;  // from the picture thread: its last picture, uploaded
+  ui::Image shown_;             // ... and kept for read_pixels()
+  int asked_w_ = 0, asked_h_ = 0;
   std::uint64_t view_ = 0, data_ = 0;
   double drawn_at_ = -1e9;
-  double cost_ = 0.0;
+  double cost_ = 0.0, thread_cost_ = 0.0;
   bool last_was_data_ = false;
 };
 

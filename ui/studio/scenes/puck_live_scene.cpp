@@ -1,6 +1,6 @@
 #include <imgui.h>
 
-#include <chrono>
+#include <optional>
 
 #include "ui/studio/app_state.hpp"
 #include "ui/studio/scenes/live_scene.hpp"
@@ -21,8 +21,8 @@ void puck_toolbar(AppState&) {
 }
 
 void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
-  // Puck traces are long (the slide: up to 700 steps), so the scene's data is copied out of the
-  // snapshot only when the picture is redrawn; the replay and the camera read the traces in place.
+  // Puck traces are long (the slide: up to 700 steps): the replay and the camera read them in
+  // place, and the picture copies them on the picture thread.
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<PuckTrace>(picked->rollout) : nullptr;
   std::vector<const PuckTrace*> traces;
@@ -51,16 +51,18 @@ void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   // The replay advances at the live redraw rate (as data), not in every frame.
   const std::uint64_t data = Key().add(&s).add(step).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ui::PuckSceneData d;
-    d.title = snapshot_title(s);
-    for (const PuckTrace* t : traces) d.samples.push_back(*t);
-    d.show_paths = show_paths;
-    d.animated = animated;
-    d.step = step;
-    ui::DrawList dl;
-    ui::PuckView::draw(dl, d, cam, panel);
-    finish_plane_scene(st, s, dl, cam, 6.0f, st.scene, w, h, key.value(), data, t0);
+    std::optional<PuckTrace> picked_copy;
+    if (picked_trace) picked_copy = *picked_trace;
+    auto draw = [snapshot = shared_snapshot(st, s), picked = std::move(picked_copy), show_paths, animated, step, cam,
+                 panel](ui::DrawList& dl) {
+      ui::PuckSceneData d = snapshot_scene<ui::PuckSceneData, PuckTrace>(*snapshot);
+      if (picked) d.samples.push_back(*picked);
+      d.show_paths = show_paths;
+      d.animated = animated;
+      d.step = step;
+      ui::PuckView::draw(dl, d, cam, panel);
+    };
+    finish_plane_scene(st, s, std::move(draw), cam, 6.0f, st.scene, w, h, key.value(), data);
   }
 }
 

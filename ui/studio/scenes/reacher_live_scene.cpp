@@ -131,11 +131,11 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   // The replay advances at the live redraw rate (as data), not in every frame.
   const std::uint64_t data = Key().add(&s).add(d.step).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ui::DrawList dl;
-    ui::ReacherView::draw(dl, d, cam, panel);
-    draw_selection(dl, cam, st.editor);
-    finish_plane_scene(st, s, dl, cam, 6.0f, st.scene, w, h, key.value(), data, t0);
+    auto draw = [d = std::move(d), editor = st.editor, cam, panel](ui::DrawList& dl) {
+      ui::ReacherView::draw(dl, d, cam, panel);
+      draw_selection(dl, cam, editor);
+    };
+    finish_plane_scene(st, s, std::move(draw), cam, 6.0f, st.scene, w, h, key.value(), data);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "ui/studio/scenes/scene_overlays.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "ui/studio/skills_panel.hpp"
 #include "ui/studio/tradeoff_panel.hpp"
@@ -44,20 +45,34 @@ void draw_sweep_points(ui::DrawList& dl, const Mat& o, float size) {
   }
 }
 
-void finish_plane_scene(AppState& st, const Snapshot& s, ui::DrawList& dl, const ui::Camera2D& cam, float sweep_dot,
-                        ViewCanvas& canvas, int width, int height, std::uint64_t key, std::uint64_t data,
-                        std::chrono::steady_clock::time_point started) {
-  if (pick_in_plane(st, s)) {
-    dl.begin_layer(cam.transform(), cam.viewport);
-    draw_pick_marks(dl, *st.skills.picked(), static_cast<float>(1.0 / cam.pixels_per_unit.x()));
-  }
-  if (const LoadedPoint* sweep_point = sweep_points_in_plane(st, s)) {
-    dl.begin_layer(cam.transform(), cam.viewport);
-    draw_sweep_points(dl, sweep_point->outcomes, sweep_dot);
-  }
-  canvas.render(*st.debug_draw, dl, width, height, key, data, st.time);
-  canvas.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+void finish_plane_scene(AppState& st, const Snapshot& s, std::function<void(ui::DrawList&)> draw_task,
+                        const ui::Camera2D& cam, float sweep_dot, ViewCanvas& canvas, int width, int height,
+                        std::uint64_t key, std::uint64_t data) {
+  std::optional<PickedSkill> marks;
+  if (pick_in_plane(st, s)) marks = *st.skills.picked();
+  std::optional<Mat> sweep;
+  if (const LoadedPoint* sweep_point = sweep_points_in_plane(st, s)) sweep = sweep_point->outcomes;
+  canvas.render_later(
+      *st.debug_draw,
+      [draw_task = std::move(draw_task), marks = std::move(marks), sweep = std::move(sweep), cam, sweep_dot] {
+        ui::DrawList dl;
+        draw_task(dl);
+        if (marks) {
+          dl.begin_layer(cam.transform(), cam.viewport);
+          draw_pick_marks(dl, *marks, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
+        }
+        if (sweep) {
+          dl.begin_layer(cam.transform(), cam.viewport);
+          draw_sweep_points(dl, *sweep, sweep_dot);
+        }
+        return dl;
+      },
+      width, height, key, data, st.time);
   st.data_redraw_done |= canvas.last_redraw_was_data();
+}
+
+std::shared_ptr<const Snapshot> shared_snapshot(const AppState& st, const Snapshot& s) {
+  return st.frame_snapshot.get() == &s ? st.frame_snapshot : std::make_shared<const Snapshot>(s);
 }
 
 }  // namespace es::studio

@@ -4,6 +4,8 @@
 // sweep point, where outcomes are points of the scene's plane.
 #include <chrono>
 #include <cstdint>
+#include <functional>
+#include <memory>
 
 #include "engine/learning/session.hpp"
 #include "ui/draw/draw_list.hpp"
@@ -31,11 +33,15 @@ const LoadedPoint* sweep_points_in_plane(const AppState& st, const Snapshot& s);
 // Its outcomes as purple dots, as in the Outcomes view (into the current 2-D layer).
 void draw_sweep_points(ui::DrawList& dl, const Mat& outcomes, float size);
 
-// The overlays every plane scene shares (the picked skill's marks, the sweep point's dots of
-// `sweep_dot` pixels) drawn over `dl` in `cam`'s plane, then `dl` rendered into `canvas`, its
-// cost since `started` recorded: the end of a 2-D scene's redraw.
-void finish_plane_scene(AppState& st, const Snapshot& s, ui::DrawList& dl, const ui::Camera2D& cam, float sweep_dot,
-                        ViewCanvas& canvas, int width, int height, std::uint64_t key, std::uint64_t data,
-                        std::chrono::steady_clock::time_point started);
+// The end of a 2-D scene's redraw: `draw_task` (the task's picture; it must own or share
+// immutably what it reads, it runs on the picture thread) and the overlays every plane scene
+// shares (the picked skill's marks, the sweep point's dots of `sweep_dot` pixels) in `cam`'s
+// plane, rendered into `canvas`.
+void finish_plane_scene(AppState& st, const Snapshot& s, std::function<void(ui::DrawList&)> draw_task,
+                        const ui::Camera2D& cam, float sweep_dot, ViewCanvas& canvas, int width, int height,
+                        std::uint64_t key, std::uint64_t data);
+// The snapshot `s` as a shared pointer the picture thread may keep: the frame's (no copy) when
+// `s` is it.
+std::shared_ptr<const Snapshot> shared_snapshot(const AppState& st, const Snapshot& s);
 
 }  // namespace es::studio

@@ -1,9 +1,10 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "ui/studio/app_state.hpp"
 #include "ui/studio/scenes/live_scene.hpp"
@@ -88,17 +89,81 @@ void table_tennis_toolbar(AppState& st) {
   st.settings.tt_camera = static_cast<TableTennisCamera>(cam);
 }
 
+// What the 3-D scene, the table top and the rally camera are drawn from: copies of the window's
+// state and the (immutable) snapshot, so that the picture thread can build them.
+struct TableTennisPicture {
+  std::shared_ptr<const Snapshot> snapshot;
+  std::optional<TableTennisTrace> picked;
+  std::optional<PickedSkill> pick_marks;  // a picked skill whose outcome is a point on the table
+  std::optional<Mat> sweep_outcomes;
+  std::optional<RallyResult> rally;
+  int revealed = 0;
+  OpponentOptions opponent;
+  bool show_paths = true, top = false;
+  int animated = -1, step = -1;
+  ui::OrbitCamera orbit;
+  ui::Rect panel;
+
+  ui::DrawList draw() const {
+    ui::TableTennisSceneData d = snapshot_scene<ui::TableTennisSceneData, TableTennisTrace>(*snapshot);
+    if (picked) d.samples.push_back(*picked);
+    d.show_paths = show_paths;
+    d.animated = animated;
+    d.step = step;
+    ui::DrawList dl;
+    if (rally) {
+      const TableTennisTrace geometry = d.samples.empty() ? TableTennisTrace{} : d.samples.front();
+      draw_rally(dl, *rally, revealed, geometry, opponent, panel);
+    } else if (top) {
+      const ui::Camera2D cam = ui::TableTopView::default_camera(d, panel);
+      ui::TableTopView::draw(dl, d, cam, panel);
+      if (pick_marks) {
+        dl.begin_layer(cam.transform(), cam.viewport);
+        draw_pick_marks(dl, *pick_marks, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
+      }
+      if (sweep_outcomes) {
+        dl.begin_layer(cam.transform(), cam.viewport);
+        draw_sweep_points(dl, *sweep_outcomes, 7.0f);
+      }
+    } else {
+      ui::TableTennisView::draw(dl, d, orbit, panel);
+      const float z = static_cast<float>(d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002);
+      if (sweep_outcomes) {  // on the table top, seen in 3-D
+        dl.begin_layer(orbit.transform(), orbit.viewport);
+        const Mat& o = *sweep_outcomes;
+        for (Eigen::Index i = 0; i < o.rows(); ++i) {
+          dl.point(Eigen::Vector3f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1)), z), tradeoff_color(), 7.0f,
+                   ui::colors::kWhite);
+        }
+      }
+      if (pick_marks) {  // on the table top, seen in 3-D
+        dl.begin_layer(orbit.transform(), orbit.viewport);
+        const Vec& a = pick_marks->result.requested;
+        const Vec& b = pick_marks->result.achieved;
+        dl.point(Eigen::Vector3f(static_cast<float>(a[0]), static_cast<float>(a[1]), z), ui::colors::kWhite, 12.0f,
+                 ui::colors::kBlack);
+        dl.point(Eigen::Vector3f(static_cast<float>(b[0]), static_cast<float>(b[1]), z), kSelectionColor, 10.0f,
+                 ui::colors::kBlack);
+      }
+    }
+    return dl;
+  }
+};
+
 void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
-  ui::TableTennisSceneData d = snapshot_scene<ui::TableTennisSceneData, TableTennisTrace>(s);
+  // The traces are read in place here; the picture copies them on the picture thread.
+  std::vector<const TableTennisTrace*> traces;
+  if (s.last) {
+    for (const Rollout& r : s.last->rollouts) {
+      if (const auto* t = trace_as<TableTennisTrace>(r)) traces.push_back(t);
+    }
+  }
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<TableTennisTrace>(picked->rollout) : nullptr;
-  if (picked_trace) d.samples.push_back(*picked_trace);
-  const int sel = replayed_sample(st, static_cast<int>(d.samples.size()), picked_trace != nullptr);
-  const TableTennisTrace* replayed = sel >= 0 ? &d.samples[static_cast<std::size_t>(sel)] : nullptr;
+  if (picked_trace) traces.push_back(picked_trace);
+  const int sel = replayed_sample(st, static_cast<int>(traces.size()), picked_trace != nullptr);
+  const TableTennisTrace* replayed = sel >= 0 ? traces[static_cast<std::size_t>(sel)] : nullptr;
   const int step = replayed ? replay_step(st, static_cast<int>(replayed->ball_path.size()), replayed->dt) : -1;
-  d.show_paths = st.settings.overlay_samples;
-  d.animated = sel;
-  d.step = step;
   const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
   const bool top = st.settings.tt_camera == TableTennisCamera::kTop;
   const bool rally = st.settings.tt_camera == TableTennisCamera::kRally;
@@ -109,9 +174,11 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   st.orbit.viewport = ui::TableTennisView::default_camera(panel).viewport;
   if (top && ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && scene_outcomes(s)) {
     // A click on the table top asks for a skill whose return lands there.
+    ui::TableTennisSceneData geometry;
+    if (!traces.empty()) geometry.samples.push_back(*traces.front());
     const ImVec2 origin = ImGui::GetItemRectMin(), mouse = ImGui::GetIO().MousePos;
-    const Eigen::Vector2d at =
-        ui::TableTopView::default_camera(d, panel).to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
+    const Eigen::Vector2d at = ui::TableTopView::default_camera(geometry, panel)
+                                   .to_world(Eigen::Vector2f(mouse.x - origin.x, mouse.y - origin.y));
     request_pick(st, s, at);
   }
   if (!top && !rally && ImGui::IsItemHovered()) {
@@ -120,59 +187,37 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
     if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) st.orbit.pan_pixels({io.MouseDelta.x, io.MouseDelta.y});
     if (io.MouseWheel != 0) st.orbit.zoom(std::pow(0.9, io.MouseWheel));
   }
+  const bool show_paths = st.settings.overlay_samples;
   Key key;
-  key.add(w).add(h).add(d.show_paths).add(d.animated).add(top).add(rally).add(picked_trace).add(st.skills.revealed());
+  key.add(w).add(h).add(show_paths).add(sel).add(top).add(rally).add(picked_trace).add(st.skills.revealed());
   key.add(st.skills.rally() ? &*st.skills.rally() : nullptr);
   // A sweep point's final landing points (the Trade-off tab), purple as in the Outcomes view.
   const LoadedPoint* sweep_point = sweep_points_in_plane(st, s);
   key.add(static_cast<const void*>(sweep_point));
   key.add(st.orbit.yaw).add(st.orbit.pitch).add(st.orbit.distance).add(st.orbit.target);
   // The 3-D scene is costly under llvmpipe: its replay advances at the live redraw rate.
-  const std::uint64_t data = Key().add(&s).add(d.step).value();
-  if (st.scene_3d.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ui::DrawList dl;
-    const bool marks = pick_in_plane(st, s);
-    if (rally && st.skills.rally()) {
-      const TableTennisTrace geometry = d.samples.empty() ? TableTennisTrace{} : d.samples.front();
-      draw_rally(dl, *st.skills.rally(), st.skills.revealed(), geometry, st.skills.rally_settings().opponent, panel);
-    } else if (top || rally) {
-      const ui::Camera2D cam = ui::TableTopView::default_camera(d, panel);
-      ui::TableTopView::draw(dl, d, cam, panel);
-      if (marks) {
-        dl.begin_layer(cam.transform(), cam.viewport);
-        draw_pick_marks(dl, *picked, static_cast<float>(1.0 / cam.pixels_per_unit.x()));
-      }
-      if (sweep_point) {
-        dl.begin_layer(cam.transform(), cam.viewport);
-        draw_sweep_points(dl, sweep_point->outcomes, 7.0f);
-      }
-    } else {
-      ui::TableTennisView::draw(dl, d, st.orbit, panel);
-      if (sweep_point) {  // on the table top, seen in 3-D
-        dl.begin_layer(st.orbit.transform(), st.orbit.viewport);
-        const float z = static_cast<float>(d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002);
-        const Mat& o = sweep_point->outcomes;
-        for (Eigen::Index i = 0; i < o.rows(); ++i) {
-          dl.point(Eigen::Vector3f(static_cast<float>(o(i, 0)), static_cast<float>(o(i, 1)), z), tradeoff_color(), 7.0f,
-                   ui::colors::kWhite);
-        }
-      }
-      if (marks) {  // on the table top, seen in 3-D
-        dl.begin_layer(st.orbit.transform(), st.orbit.viewport);
-        const double z = d.samples.empty() ? 0.76 : d.samples.front().table_height + 0.002;
-        const Vec& a = picked->result.requested;
-        const Vec& b = picked->result.achieved;
-        dl.point(Eigen::Vector3f(static_cast<float>(a[0]), static_cast<float>(a[1]), static_cast<float>(z)),
-                 ui::colors::kWhite, 12.0f, ui::colors::kBlack);
-        dl.point(Eigen::Vector3f(static_cast<float>(b[0]), static_cast<float>(b[1]), static_cast<float>(z)),
-                 kSelectionColor, 10.0f, ui::colors::kBlack);
-      }
-    }
-    st.scene_3d.render(*st.debug_draw, dl, w, h, key.value(), data, st.time);
-    st.data_redraw_done |= st.scene_3d.last_redraw_was_data();
-    st.scene_3d.set_cost(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const std::uint64_t data = Key().add(&s).add(step).value();
+  if (!st.scene_3d.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) return;
+  TableTennisPicture p;
+  p.snapshot = st.frame_snapshot;
+  if (p.snapshot.get() != &s) p.snapshot = std::make_shared<const Snapshot>(s);  // not the frame's: a copy
+  if (picked_trace) p.picked = *picked_trace;
+  if (pick_in_plane(st, s)) p.pick_marks = *picked;
+  if (sweep_point) p.sweep_outcomes = sweep_point->outcomes;
+  if (rally && st.skills.rally()) {
+    p.rally = *st.skills.rally();
+    p.revealed = st.skills.revealed();
+    p.opponent = st.skills.rally_settings().opponent;
   }
+  p.show_paths = show_paths;
+  p.top = top || rally;
+  p.animated = sel;
+  p.step = step;
+  p.orbit = st.orbit;
+  p.panel = panel;
+  st.scene_3d.render_later(
+      *st.debug_draw, [p = std::move(p)] { return p.draw(); }, w, h, key.value(), data, st.time);
+  st.data_redraw_done |= st.scene_3d.last_redraw_was_data();
 }
 
 }  // namespace

@@ -1,0 +1,80 @@
+#include "ui/studio/picture_thread.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "ui/headless/headless_context.hpp"
+
+namespace es::studio {
+namespace {
+
+struct HeadlessPictureContext : PictureContext {
+  std::unique_ptr<ui::HeadlessContext> context = ui::make_headless_context();
+};
+
+PictureThread::ContextFactory headless() {
+  return [] { return std::make_unique<HeadlessPictureContext>(); };
+}
+
+// A w x h picture filled with `c`.
+std::function<ui::DrawList()> filled(int w, int h, ui::Color c) {
+  return [w, h, c] {
+    ui::DrawList dl;
+    dl.begin_overlay(static_cast<float>(w), static_cast<float>(h));
+    dl.quad({0, 0}, {static_cast<float>(w), 0}, {static_cast<float>(w), static_cast<float>(h)},
+            {0, static_cast<float>(h)}, c);
+    return dl;
+  };
+}
+
+// Polls as the UI thread does, once a "frame", until a picture of `width` arrives.
+std::optional<PictureThread::Picture> wait_for(PictureThread& t, const void* canvas, int width) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (auto p = t.take(canvas); p && p->image.width == width) return p;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return std::nullopt;
+}
+
+// Submitting never waits; a newer job replaces one not started; the picture that finally comes
+// is the last one asked for, drawn (its pixels), per canvas.
+TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
+  PictureThread pictures(headless());
+  int scene = 0, outcomes = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  pictures.submit(&scene, filled(32, 20, ui::Color::rgb(0x00ff00)), 32, 20);
+  pictures.submit(&scene, filled(48, 30, ui::Color::rgb(0x0000ff)), 48, 30);
+  pictures.submit(&scene, filled(64, 40, ui::Color::rgb(0xff0000)), 64, 40);
+  pictures.submit(&outcomes, filled(16, 16, ui::Color::rgb(0x0000ff)), 16, 16);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
+  const auto p = wait_for(pictures, &scene, 64);
+  ASSERT_TRUE(p) << pictures.failed();
+  EXPECT_EQ(p->image.height, 40);
+  EXPECT_GT(p->seconds, 0.0);
+  const std::uint8_t* c = p->image.pixel(32, 20);
+  EXPECT_EQ(c[0], 255);
+  EXPECT_EQ(c[1], 0);
+  EXPECT_EQ(c[2], 0);
+  EXPECT_FALSE(pictures.take(&scene));  // taken once
+  const auto q = wait_for(pictures, &outcomes, 16);
+  ASSERT_TRUE(q);
+  EXPECT_EQ(q->image.pixel(8, 8)[2], 255);
+  EXPECT_TRUE(pictures.failed().empty());
+}
+
+// A thread that cannot make its context says why (the canvases then draw on the UI thread).
+TEST(PictureThread, ReportsAContextItCouldNotMake) {
+  PictureThread pictures([]() -> std::unique_ptr<PictureContext> { throw std::runtime_error("no display"); });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (pictures.failed().empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(pictures.failed(), "no display");
+}
+
+}  // namespace
+}  // namespace es::studio

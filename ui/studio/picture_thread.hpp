@@ -1,0 +1,74 @@
+#pragma once
+// Draws the window's pictures on a thread of their own, in a GL context of their own, so that the
+// UI thread never waits for one. Under llvmpipe a picture's draw calls cost milliseconds on the
+// thread that makes them (vertex processing and triangle setup happen there) and then more while
+// the rasteriser threads finish; on the UI thread that was most of a frame whenever a picture
+// was redrawn.
+//
+// The UI thread hands over a DrawList's builder with submit() and goes on; the picture thread
+// builds the list (copying a snapshot's traces into a scene is itself milliseconds) and draws it
+// into a FrameTarget, reads it back and leaves the Image for take(), which the UI thread calls
+// each frame and uploads into the canvas's texture. The two threads share only what this class
+// guards with its one mutex: the jobs waiting (one per canvas, a newer one replaces an older one
+// nobody has started) and the pictures finished (one per canvas, the latest). No GL object is
+// shared: each context has its own, so nothing depends on a driver's context sharing.
+#include <condition_variable>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "ui/draw/draw_list.hpp"
+#include "ui/gl/image.hpp"
+
+namespace es::studio {
+
+// A GL 3.3 context current on the thread that made it, for as long as it lives.
+class PictureContext {
+ public:
+  virtual ~PictureContext() = default;
+};
+
+class PictureThread {
+ public:
+  // Called on the picture thread: makes a context current there (the window: a hidden one;
+  // tests: a headless one). If it throws, the thread stops and failed() says why.
+  using ContextFactory = std::function<std::unique_ptr<PictureContext>()>;
+  struct Picture {
+    ui::Image image;
+    double seconds = 0.0;  // the picture thread's time for it (draw, rasterise, read back)
+  };
+
+  explicit PictureThread(ContextFactory make_context);
+  ~PictureThread();
+  PictureThread(const PictureThread&) = delete;
+  PictureThread& operator=(const PictureThread&) = delete;
+
+  // Never waits for drawing: the job replaces `canvas`'s job if that has not started. `build`
+  // runs on the picture thread and must own (or share immutably) everything it reads.
+  void submit(const void* canvas, std::function<ui::DrawList()> build, int width, int height);
+  // The latest picture of `canvas` finished since the last call, if any.
+  std::optional<Picture> take(const void* canvas);
+  // Empty while the thread works; the reason once it has stopped on an error.
+  std::string failed() const;
+
+ private:
+  struct Job {
+    std::function<ui::DrawList()> build;
+    int width = 0, height = 0;
+  };
+  void run(const ContextFactory& make_context);
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::map<const void*, Job> waiting_;
+  std::map<const void*, Picture> finished_;
+  std::string failed_;
+  bool stop_ = false;
+  std::thread thread_;  // last: started once the members above exist
+};
+
+}  // namespace es::studio
