@@ -10,7 +10,9 @@
 namespace es::studio {
 
 ViewCanvas::~ViewCanvas() {
-  if (shown_texture_) glDeleteTextures(1, &shown_texture_);
+  for (Uploaded& u : uploaded_) {
+    if (u.texture) glDeleteTextures(1, &u.texture);
+  }
 }
 
 bool ViewCanvas::threaded() const {
@@ -68,15 +70,24 @@ void ViewCanvas::take_finished() {
   std::optional<PictureThread::Picture> p = pictures_->take(this);
   if (!p) return;
   thread_cost_ = p->seconds;
-  shown_ = std::move(p->image);
-  if (!shown_texture_) glGenTextures(1, &shown_texture_);
-  glBindTexture(GL_TEXTURE_2D, shown_texture_);
+  // Two textures, used in turn: the upload never writes the texture the last frame showed (the
+  // driver might wait for that frame), and one of the same size is overwritten in place.
+  shown_index_ = 1 - shown_index_;
+  Uploaded& u = uploaded_[shown_index_];
+  if (!u.texture) glGenTextures(1, &u.texture);
+  glBindTexture(GL_TEXTURE_2D, u.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, shown_.width, shown_.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-               shown_.rgba.data());
-  // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  if (u.width == p->image.width && u.height == p->image.height) {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_RGBA, GL_UNSIGNED_BYTE, p->image.rgba.data());
+  } else {
+    u.width = p->image.width;
+    u.height = p->image.height;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, u.width, u.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p->image.rgba.data());
+    // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  shown_ = std::move(p->image);
 }
 
 void ViewCanvas::image(int width, int height) {
@@ -92,7 +103,7 @@ void ViewCanvas::image(int width, int height) {
     const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_->texture()));
     ImGui::Image(id, ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));  // GL's rows start at the bottom
   } else {
-    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(shown_texture_));
+    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(uploaded_[shown_index_].texture));
     ImGui::Image(id, ImVec2(w, h));  // the thread's image is top row first
   }
 }

@@ -75,8 +75,13 @@ class ViewCanvas {
   int samples_;
   std::unique_ptr<ui::FrameTarget> target_;  // drawn here (no picture thread)
   PictureThread* pictures_ = nullptr;
-  unsigned shown_texture_ = 0;  // from the picture thread: its last picture, uploaded
-  ui::Image shown_;             // ... and kept for read_pixels()
+  struct Uploaded {
+    unsigned texture = 0;
+    int width = 0, height = 0;
+  };
+  Uploaded uploaded_[2];  // from the picture thread: its pictures, uploaded in turn
+  int shown_index_ = 0;
+  ui::Image shown_;  // the last one, kept for read_pixels()
   int asked_w_ = 0, asked_h_ = 0;
   std::uint64_t view_ = 0, data_ = 0;
   double drawn_at_ = -1e9;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "ui/studio/app_state.hpp"
 #include "ui/studio/scenes/live_scene.hpp"
@@ -42,10 +43,10 @@ void reacher_toolbar(AppState& st) {
 
 // Keeps the view still while the target is dragged: the camera is fitted with the default
 // target, not the edited one.
-ui::Camera2D reacher_camera(const ui::ReacherSceneData& d, const ui::Rect& panel) {
+ui::Camera2D reacher_camera(const ReacherTrace* first, const ui::Rect& panel) {
   ui::ReacherSceneData fit;
-  if (!d.samples.empty()) {
-    fit.samples.push_back(d.samples[0]);
+  if (first) {
+    fit.samples.push_back(*first);
     fit.samples[0].target = Eigen::Vector2d(4.5, 0.0);
   }
   return ui::ReacherView::default_camera(fit, panel);
@@ -68,28 +69,25 @@ void draw_selection(ui::DrawList& dl, const ui::Camera2D& cam, const ReacherEdit
 
 void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   st.editor.sync(s.task ? s.task->options() : nlohmann::json());
-  ui::ReacherSceneData d = snapshot_scene<ui::ReacherSceneData, ReacherTrace>(s);
-  for (auto& t : d.samples) {  // edits show at once; the arms follow at the next iteration
-    t.obstacles = st.editor.obstacles();
-    t.target = st.editor.target();
+  // The traces are read in place here; the picture copies them on the picture thread.
+  std::vector<const ReacherTrace*> traces;
+  if (s.last) {
+    for (const Rollout& r : s.last->rollouts) {
+      if (const auto* t = trace_as<ReacherTrace>(r)) traces.push_back(t);
+    }
   }
   // A picked skill replays in place of the selected sample.
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<ReacherTrace>(picked->rollout) : nullptr;
-  if (picked_trace) {
-    d.samples.push_back(*picked_trace);
-    d.samples.back().obstacles = st.editor.obstacles();
-    d.samples.back().target = st.editor.target();
-  }
-  const int sel = replayed_sample(st, static_cast<int>(d.samples.size()), picked_trace != nullptr);
-  const ReacherTrace* replayed = sel >= 0 ? &d.samples[static_cast<std::size_t>(sel)] : nullptr;
+  if (picked_trace) traces.push_back(picked_trace);
+  const int sel = replayed_sample(st, static_cast<int>(traces.size()), picked_trace != nullptr);
+  const ReacherTrace* replayed = sel >= 0 ? traces[static_cast<std::size_t>(sel)] : nullptr;
   const int step = replayed ? replay_step(st, static_cast<int>(replayed->joints.size()), replayed->dt) : -1;
-  d.overlay_final = st.settings.overlay_samples;
-  d.animated = st.settings.replay || !st.settings.overlay_samples ? sel : -1;
-  d.step = step;
+  const bool overlay_final = st.settings.overlay_samples;
+  const int animated = st.settings.replay || !st.settings.overlay_samples ? sel : -1;
 
   const ui::Rect panel{0, 0, static_cast<float>(w), static_cast<float>(h)};
-  const ui::Camera2D cam = reacher_camera(d, panel);
+  const ui::Camera2D cam = reacher_camera(traces.empty() ? nullptr : traces.front(), panel);
 
   // Mouse: the image was just placed; its top-left is the panel's origin.
   const ImVec2 origin = ImGui::GetItemRectMin();
@@ -123,15 +121,27 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   }
 
   Key key;
-  key.add(w).add(h).add(d.overlay_final).add(d.animated).add(st.editor.selected());
+  key.add(w).add(h).add(overlay_final).add(animated).add(st.editor.selected());
   key.add(st.editor.target()).add(picked_trace);
   // A sweep point's final outcomes (the Trade-off tab), where they are points of the scene's plane.
   key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   // The replay advances at the live redraw rate (as data), not in every frame.
-  const std::uint64_t data = Key().add(&s).add(d.step).value();
+  const std::uint64_t data = Key().add(&s).add(step).value();
   if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
-    auto draw = [d = std::move(d), editor = st.editor, cam, panel](ui::DrawList& dl) {
+    std::optional<ReacherTrace> picked_copy;
+    if (picked_trace) picked_copy = *picked_trace;
+    auto draw = [snapshot = shared_snapshot(st, s), picked = std::move(picked_copy), editor = st.editor, overlay_final,
+                 animated, step, cam, panel](ui::DrawList& dl) {
+      ui::ReacherSceneData d = snapshot_scene<ui::ReacherSceneData, ReacherTrace>(*snapshot);
+      if (picked) d.samples.push_back(*picked);
+      for (auto& t : d.samples) {  // edits show at once; the arms follow at the next iteration
+        t.obstacles = editor.obstacles();
+        t.target = editor.target();
+      }
+      d.overlay_final = overlay_final;
+      d.animated = animated;
+      d.step = step;
       ui::ReacherView::draw(dl, d, cam, panel);
       draw_selection(dl, cam, editor);
     };
