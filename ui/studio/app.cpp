@@ -154,5 +154,8 @@ bool App::quit_requested() const {
 void App::set_frame_time(double ms) {
   st_->frame_ms = ms;
 }
+void App::set_idle(bool idle) {
+  st_->idle = idle;
+}
 
 }  // namespace es::studio

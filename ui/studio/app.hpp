@@ -58,6 +58,9 @@ class App {
   void request_quit();
   bool quit_requested() const;
   void set_frame_time(double ms);
+  // No input for a while (the window's frame pacing says so): views that change once per
+  // iteration redraw less often (AppState::idle_redraw_interval).
+  void set_idle(bool idle);
 
  private:
   std::unique_ptr<AppState> st_;

@@ -68,6 +68,12 @@ struct AppState {
   AsyncDrawList outcomes_job;  // declared after the canvases: joined before they go
   // Pictures are redrawn for new snapshots at most this often (see ViewCanvas::due).
   double live_redraw_interval = 1.0 / 15.0;
+  // The views that change once per iteration (outcomes, curves) while nobody touches the window
+  // (App::set_idle): twice a second is enough to watch learning, and the outcome density is the
+  // costliest picture (30-40 ms); the scene keeps its rate for the replay.
+  double idle_redraw_interval = 0.5;
+  bool idle = false;
+  double data_redraw_interval() const { return idle ? idle_redraw_interval : live_redraw_interval; }
   double time = 0.0;  // seconds of UI time (sum of ImGui's DeltaTime)
   // At most one picture per frame is redrawn for new data, so costs do not pile up in one frame.
   bool data_redraw_done = false;

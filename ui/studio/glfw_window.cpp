@@ -185,8 +185,10 @@ int run_window(WindowOptions o) {
         if (last) break;
         if (o.vsync) {
           const auto now = std::chrono::steady_clock::now();
-          const auto next = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                     now - last_input < seconds(1.0) ? active_period : idle_period);
+          const bool idle = now - last_input >= seconds(1.0);
+          app.set_idle(idle);
+          const auto next =
+              t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(idle ? idle_period : active_period);
           if (now < next) {
             glfwWaitEventsTimeout(seconds(next - now).count());
             // Woken before the deadline: input arrived (its callbacks have queued it for ImGui).

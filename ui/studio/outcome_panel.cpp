@@ -132,7 +132,7 @@ void draw_outcome_panel(AppState& st) {
   for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
   // Finished pictures first; then at most one build in flight.
   if (st.outcomes_job.finish(st.outcomes, *st.debug_draw, st.time)) st.data_redraw_done = true;
-  if (!st.outcomes_job.busy() && st.outcomes.due(view, data.value(), w, h, st.time, st.live_redraw_interval)) {
+  if (!st.outcomes_job.busy() && st.outcomes.due(view, data.value(), w, h, st.time, st.data_redraw_interval())) {
     std::vector<Others> others;
     if (st.settings.show_compare_outcomes && two_d) {
       for (int k = 0; k < st.learners.size(); ++k) {

@@ -23,7 +23,7 @@ void curves_tab(AppState& st) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const int w = std::max(64, static_cast<int>(avail.x)), h = std::max(64, static_cast<int>(avail.y));
   const std::uint64_t view = Key().add(st.learners.size()).value();
-  if (st.curves.due(view, key.value(), w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+  if (st.curves.due(view, key.value(), w, h, st.time, st.data_redraw_interval(), !st.data_redraw_done)) {
     // Built on the picture thread from the (immutable, shared) snapshots.
     st.curves.render_later(
         *st.debug_draw,
