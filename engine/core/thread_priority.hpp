@@ -8,8 +8,8 @@ namespace es {
 // The calling thread's nice value rises to `nice` (Linux schedules threads, not processes, so
 // this leaves the rest of the process alone; threads it starts later inherit it). Returns false
 // if the system refused; the thread then runs at its old priority, which is only slower, never
-// wrong. The learner runs at kBackgroundNice; the window's picture thread between it and the
-// UI thread (ui/studio/picture_thread.hpp).
+// wrong. The learner runs at kBackgroundNice; the window's picture thread lower still
+// (ui/studio/picture_thread.cpp), since a late picture is shown from its last version.
 inline constexpr int kBackgroundNice = 10;
 bool run_calling_thread_in_background(int nice = kBackgroundNice);
 
