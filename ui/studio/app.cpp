@@ -85,6 +85,10 @@ void App::frame() {
     for (const auto& m : s->messages)
       st.warning((st.learners.size() > 1 ? "learner " + std::to_string(k + 1) + ": " : "") + m);
   }
+  if (st.pictures && !st.pictures_failure_shown && !st.pictures->failed().empty()) {
+    st.warning("pictures are drawn on the UI thread (the picture thread stopped: " + st.pictures->failed() + ")");
+    st.pictures_failure_shown = true;
+  }
   poll_saves(st);
   update_skills(st, *st.frame_snapshot);
   update_tradeoff(st);

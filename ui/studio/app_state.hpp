@@ -60,6 +60,7 @@ struct AppState {
   // Pictures (need the GL context the app was created in), drawn on the picture thread when
   // the platform gave it a context (ui/studio/picture_thread.hpp), else here.
   std::unique_ptr<PictureThread> pictures;
+  bool pictures_failure_shown = false;
   std::unique_ptr<ui::DebugDraw> debug_draw;
   // Every picture is drawn with one sample: lines, points and text antialias in their shaders,
   // and MSAA for the 3-D scene's mesh edges made its redraw 8x slower on the UI thread

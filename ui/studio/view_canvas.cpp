@@ -21,7 +21,8 @@ bool ViewCanvas::threaded() const {
 
 bool ViewCanvas::due(std::uint64_t view, std::uint64_t data, int w, int h, double now, double interval,
                      bool allow_data) const {
-  if (asked_w_ == 0 || w != asked_w_ || h != asked_h_ || view != view_) return true;
+  // (A picture thread that stopped on an error leaves jobs undrawn: draw here what is missing.)
+  if (asked_w_ == 0 || (!threaded() && !target_) || w != asked_w_ || h != asked_h_ || view != view_) return true;
   return allow_data && data != data_ && now - drawn_at_ >= std::max(interval, 3.0 * std::max(cost_, thread_cost_));
 }
 
