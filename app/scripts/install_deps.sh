@@ -7,7 +7,7 @@ packages=(
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev python3-glad
   libpng-dev libegl1 libegl-mesa0 libegl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xdotool imagemagick xauth
+  xvfb xdotool imagemagick xauth x11-utils
   slurm-wlm munge parallel  # sweeps: the single-node Slurm cluster test and GNU parallel
 )
 missing=()

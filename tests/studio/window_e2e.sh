@@ -24,11 +24,15 @@ cleanup() {
   kill "$xvfb" 2>/dev/null || true
 }
 trap cleanup EXIT
-for _ in $(seq 50); do
-  xdpyinfo -display "$display" >/dev/null 2>&1 && break
-  [ -e "/tmp/.X11-unix/X${display#:}" ] && break
+# Ready when a client can connect: the socket file appears before the server listens on it (a
+# window opened in between fails with "Failed to open display"). x11-utils is in the set-up.
+ready=""
+for _ in $(seq 200); do
+  if xdpyinfo -display "$display" >/dev/null 2>&1; then ready=1; break; fi
+  kill -0 "$xvfb" 2>/dev/null || { echo "Xvfb $display did not start:"; cat "$out/xvfb.log"; exit 1; }
   sleep 0.1
 done
+[ -n "$ready" ] || { echo "Xvfb $display accepted no client in 20 s"; exit 1; }
 export DISPLAY="$display"
 
 XDG_CONFIG_HOME="$out/config" "$bin" gui --samples 20 --output-dir "$out/shots" --quit-after-frames 100000 \
