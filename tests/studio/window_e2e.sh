@@ -9,30 +9,45 @@ out="$2"
 rm -rf "$out"
 mkdir -p "$out/config" "$out/shots"
 
-# A free display number: the first without a lock file.
-display=""
-for n in $(seq 90 140); do
-  if [ ! -e "/tmp/.X${n}-lock" ] && [ ! -e "/tmp/.X11-unix/X${n}" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "no free X display"; exit 1; }
-
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
-xvfb=$!
 app=""
+xvfb=""
 cleanup() {
   [ -n "$app" ] && kill "$app" 2>/dev/null || true
-  kill "$xvfb" 2>/dev/null || true
+  # Wait for the server to go: a run straight after this one must not find it still listening.
+  [ -n "$xvfb" ] && { kill "$xvfb" 2>/dev/null; wait "$xvfb" 2>/dev/null; } || true
 }
 trap cleanup EXIT
-# Ready when a client can connect: the socket file appears before the server listens on it (a
-# window opened in between fails with "Failed to open display"). x11-utils is in the set-up.
-ready=""
-for _ in $(seq 200); do
-  if xdpyinfo -display "$display" >/dev/null 2>&1; then ready=1; break; fi
-  kill -0 "$xvfb" 2>/dev/null || { echo "Xvfb $display did not start:"; cat "$out/xvfb.log"; exit 1; }
-  sleep 0.1
+# Xvfb on the first display number without a lock file, ready when a client can connect: the
+# socket file appears before the server listens on it (a window opened in between fails with
+# "Failed to open display"); x11-utils is in the set-up. A server that exits at once (its
+# display still held by an earlier server shutting down) is tried again on the next free
+# number, its log shown.
+display=""
+tries=0
+for n in $(seq 90 140); do
+  if [ -e "/tmp/.X${n}-lock" ] || [ -e "/tmp/.X11-unix/X${n}" ]; then continue; fi
+  [ "$tries" -lt 3 ] || break
+  tries=$((tries + 1))
+  Xvfb ":$n" -screen 0 1280x720x24 -nolisten tcp >"$out/xvfb.log" 2>&1 &
+  xvfb=$!
+  for _ in $(seq 200); do
+    kill -0 "$xvfb" 2>/dev/null || break
+    # Answered by our server, not by one of an earlier run still shutting down (ours then exits).
+    if xdpyinfo -display ":$n" >/dev/null 2>&1; then
+      sleep 0.2
+      kill -0 "$xvfb" 2>/dev/null && display=":$n"
+      break
+    fi
+    sleep 0.1
+  done
+  [ -n "$display" ] && break
+  echo "Xvfb :$n did not start (trying the next display):"
+  cat "$out/xvfb.log"
+  kill "$xvfb" 2>/dev/null || true
+  wait "$xvfb" 2>/dev/null || true
+  xvfb=""
 done
-[ -n "$ready" ] || { echo "Xvfb $display accepted no client in 20 s"; exit 1; }
+[ -n "$display" ] || { echo "no X display could be started ($tries tried)"; exit 1; }
 export DISPLAY="$display"
 
 XDG_CONFIG_HOME="$out/config" "$bin" gui --samples 20 --output-dir "$out/shots" --quit-after-frames 100000 \
