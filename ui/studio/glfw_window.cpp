@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 // glad is the only GL header: GLFW must not pull in the system's GL/gl.h.

@@ -3,7 +3,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "ui/studio/snapshot_views.hpp"
 #include "ui/studio/tradeoff_panel.hpp"

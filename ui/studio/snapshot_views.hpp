@@ -12,15 +12,22 @@ namespace es::studio {
 
 // "REPS: iteration 12": the learner and the iteration the snapshot shows.
 std::string snapshot_title(const Snapshot& s);
-// The last iteration's rollouts' traces of the task's type (each task's live scene in
-// ui/studio/scenes/ asks for its own); empty before the first iteration.
+// The last iteration's traces of the task's type, read in place (each task's live scene in
+// ui/studio/scenes/ asks for its own, every frame).
+template <class Trace>
+std::vector<const Trace*> snapshot_trace_pointers(const Snapshot& s) {
+  std::vector<const Trace*> out;
+  if (!s.last) return out;
+  for (const Rollout& r : s.last->rollouts) {
+    if (const Trace* t = trace_as<Trace>(r)) out.push_back(t);
+  }
+  return out;
+}
+// Copies of them, for a picture's scene data; empty before the first iteration.
 template <class Trace>
 std::vector<Trace> snapshot_traces(const Snapshot& s) {
   std::vector<Trace> out;
-  if (!s.last) return out;
-  for (const Rollout& r : s.last->rollouts) {
-    if (const Trace* t = trace_as<Trace>(r)) out.push_back(*t);
-  }
+  for (const Trace* t : snapshot_trace_pointers<Trace>(s)) out.push_back(*t);
   return out;
 }
 // A task's scene data (samples of its trace type, a title) from the snapshot.

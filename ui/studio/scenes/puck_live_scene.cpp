@@ -25,12 +25,7 @@ void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   // place, and the picture copies them on the picture thread.
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<PuckTrace>(picked->rollout) : nullptr;
-  std::vector<const PuckTrace*> traces;
-  if (s.last) {
-    for (const Rollout& r : s.last->rollouts) {
-      if (const PuckTrace* t = trace_as<PuckTrace>(r)) traces.push_back(t);
-    }
-  }
+  std::vector<const PuckTrace*> traces = snapshot_trace_pointers<PuckTrace>(s);
   if (picked_trace) traces.push_back(picked_trace);
   const int sel = replayed_sample(st, static_cast<int>(traces.size()), picked_trace != nullptr);
   const PuckTrace* replayed = sel >= 0 ? traces[static_cast<std::size_t>(sel)] : nullptr;

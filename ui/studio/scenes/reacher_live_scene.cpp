@@ -1,7 +1,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <optional>
 
 #include "ui/studio/app_state.hpp"
@@ -70,12 +69,7 @@ void draw_selection(ui::DrawList& dl, const ui::Camera2D& cam, const ReacherEdit
 void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   st.editor.sync(s.task ? s.task->options() : nlohmann::json());
   // The traces are read in place here; the picture copies them on the picture thread.
-  std::vector<const ReacherTrace*> traces;
-  if (s.last) {
-    for (const Rollout& r : s.last->rollouts) {
-      if (const auto* t = trace_as<ReacherTrace>(r)) traces.push_back(t);
-    }
-  }
+  std::vector<const ReacherTrace*> traces = snapshot_trace_pointers<ReacherTrace>(s);
   // A picked skill replays in place of the selected sample.
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<ReacherTrace>(picked->rollout) : nullptr;

@@ -2,7 +2,6 @@
 // What every task's live scene draws the same way: the replay of the selected (or picked)
 // sample, the picked skill's requested and achieved outcome, and the Trade-off tab's loaded
 // sweep point, where outcomes are points of the scene's plane.
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>

@@ -152,12 +152,7 @@ struct TableTennisPicture {
 
 void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   // The traces are read in place here; the picture copies them on the picture thread.
-  std::vector<const TableTennisTrace*> traces;
-  if (s.last) {
-    for (const Rollout& r : s.last->rollouts) {
-      if (const auto* t = trace_as<TableTennisTrace>(r)) traces.push_back(t);
-    }
-  }
+  std::vector<const TableTennisTrace*> traces = snapshot_trace_pointers<TableTennisTrace>(s);
   const auto& picked = st.skills.picked();
   const auto* picked_trace = picked ? trace_as<TableTennisTrace>(picked->rollout) : nullptr;
   if (picked_trace) traces.push_back(picked_trace);
