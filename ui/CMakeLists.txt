@@ -11,7 +11,8 @@ find_program(GLAD_EXECUTABLE glad REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Requires: stb (stbtt_* for the atlas)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)      # stb_image (reading goldens and PNGs)
-find_package(PNG REQUIRED)                               # libpng + zlib (writing PNGs, fast)
+find_package(PNG REQUIRED)                               # libpng (writing PNGs' chunks)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal) # Intel ISA-L's igzip (their deflate, fast)
 
 # --- glad: --reproducible uses the gl.xml bundled with python3-glad (no network). ---
 set(GLAD_DIR ${CMAKE_CURRENT_BINARY_DIR}/glad)
@@ -41,7 +42,7 @@ file(GLOB_RECURSE UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 list(FILTER UI_SOURCES EXCLUDE REGEX "/(imgui|studio)/")
 add_library(es_ui STATIC ${UI_SOURCES} ${SHADER_CPP})
 target_include_directories(es_ui PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(es_ui PUBLIC es_engine es_glad PkgConfig::IMGUI PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG)
+target_link_libraries(es_ui PUBLIC es_engine es_glad PkgConfig::IMGUI PRIVATE PkgConfig::OSMESA PkgConfig::STB PNG::PNG PkgConfig::ISAL)
 # The font is linked in with .incbin so figures look the same on every machine.
 set(UI_FONT ${CMAKE_CURRENT_SOURCE_DIR}/fonts/DejaVuSans.ttf)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/draw/font_data.cpp PROPERTIES

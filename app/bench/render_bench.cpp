@@ -1,8 +1,11 @@
 // `empowered bench`, render section: headless (OSMesa/llvmpipe) frames per second at 1280x720
 // for the reacher scene (Fig. 2 overlay) and the table tennis scene (Fig. 6) with 50 samples
 // each, and the share of an exported frame spent reading it back and encoding the PNG.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -11,6 +14,7 @@
 #include "engine/tasks/task_registry.hpp"
 #include "ui/export/offscreen_renderer.hpp"
 #include "ui/export/png.hpp"
+#include "ui/export/png_sequence.hpp"
 #include "ui/views/reacher_view.hpp"
 #include "ui/views/table_tennis_view.hpp"
 
@@ -47,12 +51,38 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
   std::size_t png_bytes = 0;
   const double encode = seconds_per_call([&] { png_bytes = ui::encode_png(img).size(); }, o.min_seconds);
   const double exported = frame + readback + encode;
+  // A sequence of exported frames as `export --frames` writes them: each PNG encoded and written
+  // on a second thread while the next frame renders (ui::PngSequenceWriter), into a scratch
+  // directory removed afterwards; per frame, in steady state.
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("es-bench-frames-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  double sequence = 0;
+  {
+    ui::PngSequenceWriter writer;
+    int k = 0;
+    sequence = seconds_per_call(
+        [&] {
+          const ui::DrawList dl = build();
+          r.draw(dl, kW, kH);
+          r.finish();
+          writer.write(scratch / ("frame_" + std::to_string(k++ % 4) + ".png"), r.read_back());
+        },
+        o.min_seconds);
+    writer.finish();
+  }
+  std::filesystem::remove_all(scratch);
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "render %-13s %4dx%d, %d samples: %7.2f ms/frame = %6.1f fps; readback %.2f ms + PNG %.1f ms "
                 "(%.0f kB) = %.0f%% of an exported frame (%.1f ms, %.2fx the render)\n",
                 scene, kW, kH, kSamples, 1e3 * frame, 1.0 / frame, 1e3 * readback, 1e3 * encode, png_bytes / 1e3,
                 100.0 * (readback + encode) / exported, 1e3 * exported, exported / frame);
+  out << buf;
+  std::snprintf(buf, sizeof buf,
+                "render %-13s a sequence of exported frames (PNG encoded while the next renders): %.1f ms per "
+                "frame, %.2fx the render\n",
+                scene, 1e3 * sequence, sequence / frame);
   out << buf;
   std::string name(scene);
   std::replace(name.begin(), name.end(), '-', '_');
@@ -63,6 +93,8 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
   f.add("render.export_share." + name, (readback + encode) / exported);
   f.add("render.export_ratio." + name, exported / frame);
   f.add("render.png_kb." + name, png_bytes / 1e3);
+  f.add("render.sequence_frame_ms." + name, 1e3 * sequence);
+  f.add("render.sequence_ratio." + name, sequence / frame);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git clang-format
   libeigen3-dev libbox2d-dev libbullet-dev nlohmann-json3-dev libcli11-dev
   libimgui-dev libglfw3-dev libosmesa6-dev libstb-dev python3-glad
-  libpng-dev libegl1 libegl-mesa0 libegl-dev
+  libpng-dev libisal-dev libegl1 libegl-mesa0 libegl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xdotool imagemagick xauth x11-utils
   slurm-wlm munge parallel  # sweeps: the single-node Slurm cluster test and GNU parallel

@@ -1,6 +1,10 @@
 #include "ui/data/scenes.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include "engine/core/error.hpp"
+#include "engine/core/limits.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/tasks/task_registry.hpp"
 
@@ -28,6 +32,11 @@ const TrialSamples& trial_samples(const RunData& run, int trial, int iteration) 
   throw InputError("run " + run.dir.string() + " keeps the samples of iterations " + kept + " of trial " +
                    std::to_string(trial) + " (asked for " + std::to_string(iteration) +
                    "; `run --keep-last N --record-every K` keeps more)");
+}
+
+std::size_t trace_threads(std::size_t n) {
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  return std::clamp<std::size_t>(std::min(cores, n), 1, static_cast<std::size_t>(limits::kMaxThreads));
 }
 
 std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sample) {

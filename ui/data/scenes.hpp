@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/core/error.hpp"
+#include "engine/core/thread_pool.hpp"
 #include "engine/tasks/task.hpp"
 #include "ui/data/run_data.hpp"
 #include "ui/views/outcome_view.hpp"
@@ -24,21 +25,28 @@ std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sam
 
 OutcomeViewData outcome_data(const RunData& run, int trial, int iteration = -1);
 
+// Threads simulate_traces uses for n rollouts: the machine's cores, at most n.
+std::size_t trace_threads(std::size_t n);
+
 // The samples of `trial` at `iteration` simulated again, as traces of the run's task's type
-// (each task's pictures in ui/scenes/ ask for their own); InputError when the run's task gives
+// (each task's pictures in ui/scenes/ ask for their own), on every core (each rollout its own
+// seed and slot: the same traces on any number of threads); InputError when the run's task gives
 // another kind of trace (the `view` does not fit it).
 template <class Trace>
 std::vector<Trace> simulate_traces(const RunData& run, int trial, int iteration, const std::string& view) {
   const TrialSamples& ts = trial_samples(run, trial, iteration);
   const auto task = task_for_run(run);
-  std::vector<Trace> traces;
-  for (Eigen::Index i = 0; i < ts.theta.rows(); ++i) {
-    const Rollout r = task->rollout(ts.theta.row(i).transpose(),
+  const auto n = static_cast<std::size_t>(ts.theta.rows());
+  std::vector<Trace> traces(n);
+  ThreadPool pool(trace_threads(n));
+  pool.parallel_for(n, [&](std::size_t i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    const Rollout r = task->rollout(ts.theta.row(row).transpose(),
                                     rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);
     const Trace* t = trace_as<Trace>(r);
     if (!t) throw InputError("the " + view + " view does not fit task '" + run.task + "'");
-    traces.push_back(*t);
-  }
+    traces[i] = *t;
+  });
   return traces;
 }
 

@@ -1,17 +1,15 @@
 #include "ui/export/png.hpp"
 
+#include <isa-l/igzip_lib.h>
 #include <png.h>
 #include <stb_image.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <csetjmp>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
-#include <system_error>
-#include <thread>
-#include <vector>
 
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
@@ -20,22 +18,17 @@ namespace es::ui {
 namespace {
 
 // libpng writes the file (signature, IHDR, IDAT, IEND); the IDAT's zlib stream is deflated by
-// zlib in horizontal strips on several threads, pigz's way: each strip a raw deflate stream
-// primed with the 32 kB of scanlines before it and ended on a byte boundary (Z_SYNC_FLUSH, the
-// last one Z_FINISH), the strips' Adler-32s combined into the stream's. One standard, lossless
-// PNG, readable by any decoder.
+// Intel's ISA-L (igzip, level 1, zlib framing with its Adler-32): one standard, lossless PNG that
+// any decoder reads (the tests inflate it with zlib, which checks the checksum).
 //
-// Measured on a 1280x720 reacher frame (2-core machine): zlib at level 1 on RGBA rows with the
-// Sub filter, one thread, 11.7 ms and 173 kB (level 3: 12.9 ms, 163 kB; Z_RLE: no faster and
-// 35% larger; level 0: 1.5 ms and 3.7 MB). Deflate itself is the floor (zlib 1.2.13 has no SIMD),
-// so the bytes it reads are cut: frames are opaque, and an image whose alpha is 255 everywhere is
-// written as RGB (a quarter fewer bytes; readers give the same RGBA back), with no filter, which
-// on flat colours and antialiased lines compresses better than Sub at level 1 (129 kB against
-// 141 kB) and costs nothing to apply. Then the strips run in parallel.
-constexpr int kZlibLevel = 1;
-constexpr int kWindow = 32768;
-// Rows per strip at least this many bytes: below it the threads cost more than they save.
-constexpr std::size_t kMinStripBytes = 256 * 1024;
+// Measured on a 1280x720 reacher frame (2-core machine, same run): zlib level 1 6.9 ms and 55 kB,
+// igzip level 1 0.50 ms and 57 kB (level 0: 0.43 ms, 75 kB; level 3: 13.8 ms, 51 kB). Before
+// igzip, zlib deflated the rows in strips on every core, pigz's way, and was still 8 ms of an
+// exported frame's 13.6 (render 5.2 ms). Frames are opaque, and an image whose alpha is 255
+// everywhere is written as RGB (a quarter fewer bytes; readers give the same RGBA back) with no
+// row filter, which on flat colours and antialiased lines compresses as well as Up or Sub and
+// costs nothing to apply.
+constexpr int kIgzipLevel = 1;
 
 void fail(png_structp png, png_const_charp message) {
   *static_cast<std::string*>(png_get_error_ptr(png)) = message ? message : "libpng error";
@@ -56,70 +49,40 @@ struct Bytes {
   explicit Bytes(std::size_t n = 0) : data(std::make_unique_for_overwrite<unsigned char[]>(n)), size(n) {}
 };
 
-struct Strip {
-  std::size_t begin = 0, end = 0;  // bytes of the scanlines
-  bool last = false;
-  Bytes deflated;
-  std::size_t deflated_size = 0;
-  uLong adler = 1;
-  bool ok = false;
-};
-
-// Raw deflate of scanlines[begin, end), primed with the window before it.
-void deflate_strip(const Bytes& scanlines, Strip& s) {
-  z_stream z{};
-  if (deflateInit2(&z, kZlibLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return;
-  const std::size_t window = std::min<std::size_t>(s.begin, kWindow);
-  if (window) deflateSetDictionary(&z, scanlines.data.get() + s.begin - window, static_cast<uInt>(window));
-  const std::size_t n = s.end - s.begin;
-  s.deflated = Bytes(deflateBound(&z, static_cast<uLong>(n)) + 16);
-  z.next_in = scanlines.data.get() + s.begin;
-  z.avail_in = static_cast<uInt>(n);
-  z.next_out = s.deflated.data.get();
-  z.avail_out = static_cast<uInt>(s.deflated.size);
-  const int rc = deflate(&z, s.last ? Z_FINISH : Z_SYNC_FLUSH);
-  s.ok = s.last ? rc == Z_STREAM_END : (rc == Z_OK && z.avail_in == 0);
-  s.deflated_size = z.total_out;
-  deflateEnd(&z);
-  s.adler = adler32_z(1, scanlines.data.get() + s.begin, n);
-}
-
-// The zlib stream of the scanlines: header, the strips, Adler-32.
-bool zlib_stream(const Bytes& scanlines, std::size_t row_bytes, std::string& out) {
-  const std::size_t rows = scanlines.size / row_bytes;
-  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t strips =
-      std::clamp<std::size_t>(scanlines.size / kMinStripBytes, 1, std::min<std::size_t>(cores, 8));
-  std::vector<Strip> parts(strips);
-  for (std::size_t k = 0; k < strips; ++k) {
-    parts[k].begin = rows * k / strips * row_bytes;
-    parts[k].end = rows * (k + 1) / strips * row_bytes;
-    parts[k].last = k + 1 == strips;
-  }
-  std::vector<std::thread> threads;
-  std::size_t started = 1;
-  try {
-    for (; started < strips; ++started) {
-      threads.emplace_back(deflate_strip, std::cref(scanlines), std::ref(parts[started]));
-    }
-  } catch (const std::system_error&) {
-    // No thread to be had: this one deflates the strips left (the same stream, more slowly).
-  }
-  for (std::size_t k = started; k < strips; ++k) deflate_strip(scanlines, parts[k]);
-  deflate_strip(scanlines, parts[0]);
-  for (auto& t : threads) t.join();
-  std::size_t total = 6;
-  for (const Strip& s : parts) total += s.deflated_size;
+// The zlib stream of the scanlines (header, deflate, Adler-32), grown as igzip asks for room.
+bool zlib_stream(const Bytes& scanlines, std::string& out) {
+  Bytes level_buffer(ISAL_DEF_LVL1_DEFAULT);
+  isal_zstream z{};  // next_in and avail_in are left as they were by isal_deflate_init
+  isal_deflate_init(&z);
+  z.next_in = nullptr;
+  z.avail_in = 0;
+  z.level = kIgzipLevel;
+  z.level_buf = level_buffer.data.get();
+  z.level_buf_size = static_cast<std::uint32_t>(level_buffer.size);
+  z.gzip_flag = IGZIP_ZLIB;
+  z.flush = NO_FLUSH;
+  // Input in pieces igzip's 32-bit counters hold; the last one ends the stream.
+  constexpr std::size_t kPiece = std::size_t{1} << 30;
   out.clear();
-  out.reserve(total);
-  out.assign("\x78\x01", 2);  // deflate, 32 kB window, fastest level; (0x78 * 256 + 0x01) % 31 == 0
-  uLong adler = 1;
-  for (const Strip& s : parts) {
-    if (!s.ok) return false;
-    out.append(reinterpret_cast<const char*>(s.deflated.data.get()), s.deflated_size);
-    adler = adler32_combine(adler, s.adler, static_cast<z_off_t>(s.end - s.begin));
+  std::size_t written = 0, consumed = 0;
+  out.resize(scanlines.size / 8 + 4096);
+  while (true) {
+    if (z.avail_in == 0 && consumed < scanlines.size) {
+      const std::size_t n = std::min(kPiece, scanlines.size - consumed);
+      z.next_in = scanlines.data.get() + consumed;
+      z.avail_in = static_cast<std::uint32_t>(n);
+      consumed += n;
+      z.end_of_stream = consumed == scanlines.size ? 1 : 0;
+    }
+    if (written == out.size()) out.resize(out.size() * 2);
+    const std::size_t room = std::min(out.size() - written, kPiece);
+    z.next_out = reinterpret_cast<std::uint8_t*>(out.data()) + written;
+    z.avail_out = static_cast<std::uint32_t>(room);
+    if (isal_deflate(&z) != COMP_OK) return false;
+    written += room - z.avail_out;
+    if (z.internal_state.state == ZSTATE_END) break;
   }
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((adler >> shift) & 0xff));
+  out.resize(written);
   return true;
 }
 
@@ -180,10 +143,9 @@ bool encode(const Image& image, std::string& out, std::string& error) {
   Bytes scanlines;
   const bool opaque = scanlines_of(image, true, scanlines);
   if (!opaque) scanlines_of(image, false, scanlines);
-  const std::size_t row_bytes = 1 + static_cast<std::size_t>(image.width) * (opaque ? 3 : 4);
   std::string idat;
-  if (!zlib_stream(scanlines, row_bytes, idat)) {
-    error = "zlib could not deflate the image";
+  if (!zlib_stream(scanlines, idat)) {
+    error = "igzip could not deflate the image";
     return false;
   }
   return write_file(image, opaque, idat, out, error);

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cstdio>
-#include <future>
 #include <regex>
 #include <string_view>
 
@@ -10,6 +9,7 @@
 #include "engine/core/error.hpp"
 #include "ui/data/scenes.hpp"
 #include "ui/export/png.hpp"
+#include "ui/export/png_sequence.hpp"
 #include "ui/scenes/scene_registry.hpp"
 #include "ui/views/curves_view.hpp"
 #include "ui/views/outcome_view.hpp"
@@ -94,20 +94,17 @@ std::vector<int> export_frames(OffscreenRenderer& renderer, const RunData& run, 
   (void)trial_samples(run, request.trial, iterations.front());  // the trial exists
   write_directory_atomically(out_dir, [&](const std::filesystem::path& staging) {
     std::string csv = "frame,iteration\n";
-    std::future<void> encoding;  // the previous frame's PNG, encoded while this one renders
+    PngSequenceWriter frames;  // the previous frame's PNG, encoded while this one renders
     for (std::size_t k = 0; k < iterations.size(); ++k) {
       ExportRequest r = request;
       r.iteration = iterations[k];
       Image image = renderer.render(build_view(run, r), r.width, r.height);
-      if (encoding.valid()) encoding.get();  // rethrows a failed write
       char name[32];
       std::snprintf(name, sizeof name, "frame_%05zu.png", k);
-      encoding = std::async(std::launch::async, [path = staging / name, image = std::move(image)] {
-        write_file_atomically(path, encode_png(image));
-      });
+      frames.write(staging / name, std::move(image));  // rethrows the previous frame's failed write
       csv += std::to_string(k) + "," + std::to_string(iterations[k]) + "\n";
     }
-    if (encoding.valid()) encoding.get();
+    frames.finish();
     write_file_atomically(staging / "frames.csv", csv);
   });
   return iterations;

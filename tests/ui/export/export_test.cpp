@@ -15,11 +15,13 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/error.hpp"
 #include "engine/learning/experiment.hpp"
+#include "engine/tasks/reacher/reacher_trace.hpp"
 #include "tests/ui/test_renderer.hpp"
 #include "ui/data/run_data.hpp"
 #include "ui/data/scenes.hpp"
 #include "ui/export/figures.hpp"
 #include "ui/export/png.hpp"
+#include "ui/export/png_sequence.hpp"
 #include "ui/export/view_export.hpp"
 #include "ui/scenes/puck_pictures.hpp"
 #include "ui/scenes/reacher_pictures.hpp"
@@ -260,10 +262,11 @@ std::string inflated_idat(const std::string& png) {
   return raw;
 }
 
-// Frames large enough to be deflated in strips on several threads (the strips' streams joined,
-// their Adler-32s combined), opaque (written as RGB) and with one translucent pixel in the last
-// row (found after the RGB rows were packed: written as RGBA), read back by stb_image to the byte.
-TEST(Export, PngEncodingIsLosslessOnLargeFramesInStrips) {
+// Frames at the export's size, opaque (written as RGB) and with one translucent pixel in the last
+// row (found after the RGB rows were packed: written as RGBA), read back by stb_image to the byte
+// and inflated by zlib (igzip's stream and its Adler-32 are standard); and one of noise only,
+// whose deflated stream is larger than the room igzip is first given.
+TEST(Export, PngEncodingIsLosslessOnLargeFrames) {
   Image img;
   img.width = 1280;
   img.height = 720;
@@ -293,6 +296,66 @@ TEST(Export, PngEncodingIsLosslessOnLargeFramesInStrips) {
     write_png(path, img);
     EXPECT_EQ(read_png(path).rgba, img.rgba) << (translucent ? "RGBA" : "RGB");
   }
+  for (std::size_t i = 0; i < img.rgba.size(); ++i) {
+    state = state * 1664525u + 1013904223u;
+    img.rgba[i] = i % 4 == 3 ? 255 : static_cast<std::uint8_t>(state >> 24);
+  }
+  const std::string png = encode_png(img);
+  EXPECT_GT(png.size(), img.rgba.size() / 2);  // incompressible
+  EXPECT_EQ(inflated_idat(png).size(), (1 + static_cast<std::size_t>(img.width) * 3) * img.height);
+  const fs::path path = fs::path(ES_TEST_OUTPUT_DIR) / "large_noise.png";
+  write_png(path, img);
+  EXPECT_EQ(read_png(path).rgba, img.rgba) << "noise";
+}
+
+// Frames written while the next one is made: each file whole, and a write that failed is reported
+// by the next call (write or finish), never lost.
+TEST(Export, PngSequenceWriterWritesEachFileAndReportsAFailedOne) {
+  const fs::path dir = fs::path(ES_TEST_OUTPUT_DIR) / "sequence";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<Image> frames;
+  for (int k = 0; k < 3; ++k) {
+    Image img;
+    img.width = 17;
+    img.height = 5;
+    img.rgba.assign(static_cast<std::size_t>(img.width) * img.height * 4, static_cast<std::uint8_t>(40 * k));
+    frames.push_back(img);
+  }
+  {
+    PngSequenceWriter writer;
+    for (int k = 0; k < 3; ++k) writer.write(dir / ("f" + std::to_string(k) + ".png"), frames[k]);
+    writer.finish();
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(read_png(dir / ("f" + std::to_string(k) + ".png")).rgba, frames[k].rgba);
+
+  write_file_atomically(dir / "not_a_directory", "x");
+  PngSequenceWriter writer;
+  writer.write(dir / "not_a_directory" / "f.png", frames[0]);
+  EXPECT_THROW(writer.write(dir / "f3.png", frames[1]), std::runtime_error);
+  writer.write(dir / "not_a_directory" / "g.png", frames[0]);
+  EXPECT_THROW(writer.finish(), std::runtime_error);
+}
+
+// The samples simulated again for a picture run on every core, each in its own slot: the traces
+// are those of the rollouts one after another, sample for sample.
+TEST(Export, TracesSimulatedOnSeveralThreadsAreTheSerialOnes) {
+  const RunData run = load_run(tiny_run("reacher", "reps"));
+  const std::vector<ReacherTrace> traces = simulate_traces<ReacherTrace>(run, 1, -1, "reacher");
+  const TrialSamples& ts = trial_samples(run, 1, -1);
+  ASSERT_EQ(traces.size(), static_cast<std::size_t>(ts.theta.rows()));
+  EXPECT_GE(trace_threads(traces.size()), 1u);
+  EXPECT_LE(trace_threads(3), 3u);
+  const auto task = task_for_run(run);
+  for (Eigen::Index i = 0; i < ts.theta.rows(); ++i) {
+    const Rollout r = task->rollout(ts.theta.row(i).transpose(),
+                                    rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);
+    const ReacherTrace* serial = trace_as<ReacherTrace>(r);
+    ASSERT_NE(serial, nullptr);
+    ASSERT_EQ(traces[i].joints.size(), serial->joints.size()) << i;
+    for (std::size_t k = 0; k < serial->joints.size(); ++k) EXPECT_EQ(traces[i].joints[k], serial->joints[k]) << i;
+  }
+  EXPECT_THROW(simulate_traces<ReacherTrace>(load_run(tiny_run("puck", "reps")), 0, -1, "reacher"), InputError);
 }
 
 // export --frames: one frame per kept iteration (the last 1, every 3rd), numbered from 0 for a
