@@ -1,6 +1,7 @@
 // `empowered bench`, render section: headless (OSMesa/llvmpipe) frames per second at 1280x720
 // for the reacher scene (Fig. 2 overlay) and the table tennis scene (Fig. 6) with 50 samples
-// each, and the share of an exported frame spent reading it back and encoding the PNG.
+// each, the share of an exported frame spent reading it back, encoding and writing the PNG, and
+// a sequence of exported frames (`export --frames`) per frame.
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "app/bench/bench.hpp"
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/rng.hpp"
 #include "engine/tasks/task_registry.hpp"
 #include "ui/export/offscreen_renderer.hpp"
@@ -48,15 +50,19 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
       o.min_seconds);
   ui::Image img;
   const double readback = seconds_per_call([&] { img = r.read_back(); }, o.min_seconds);
-  std::size_t png_bytes = 0;
-  const double encode = seconds_per_call([&] { png_bytes = ui::encode_png(img).size(); }, o.min_seconds);
-  const double exported = frame + readback + encode;
-  // A sequence of exported frames as `export --frames` writes them: each PNG encoded and written
-  // on a second thread while the next frame renders (ui::PngSequenceWriter), into a scratch
-  // directory removed afterwards; per frame, in steady state.
+  std::string png;
+  const double encode = seconds_per_call([&] { png = ui::encode_png(img); }, o.min_seconds);
+  // Files go to a scratch directory (removed afterwards), written as export writes them:
+  // atomically, flushed to disk.
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / ("es-bench-frames-" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch);
+  const double write = seconds_per_call([&] { write_file_atomically(scratch / "frame.png", png); }, o.min_seconds);
+  const std::size_t png_bytes = png.size();
+  const double exported = frame + readback + encode + write;
+  // A sequence of exported frames as `export --frames` writes them: each PNG encoded and written
+  // on a second thread while the next frame renders (ui::PngSequenceWriter); per frame, in
+  // steady state.
   double sequence = 0;
   {
     ui::PngSequenceWriter writer;
@@ -75,9 +81,9 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "render %-13s %4dx%d, %d samples: %7.2f ms/frame = %6.1f fps; readback %.2f ms + PNG %.1f ms "
-                "(%.0f kB) = %.0f%% of an exported frame (%.1f ms, %.2fx the render)\n",
+                "(%.0f kB) + write %.1f ms = %.0f%% of an exported frame (%.1f ms, %.2fx the render)\n",
                 scene, kW, kH, kSamples, 1e3 * frame, 1.0 / frame, 1e3 * readback, 1e3 * encode, png_bytes / 1e3,
-                100.0 * (readback + encode) / exported, 1e3 * exported, exported / frame);
+                1e3 * write, 100.0 * (readback + encode + write) / exported, 1e3 * exported, exported / frame);
   out << buf;
   std::snprintf(buf, sizeof buf,
                 "render %-13s a sequence of exported frames (PNG encoded while the next renders): %.1f ms per "
@@ -90,7 +96,8 @@ void report(std::ostream& out, const char* scene, ui::OffscreenRenderer& r, cons
   f.add("render.fps." + name, 1.0 / frame);
   f.add("render.readback_ms." + name, 1e3 * readback);
   f.add("render.png_ms." + name, 1e3 * encode);
-  f.add("render.export_share." + name, (readback + encode) / exported);
+  f.add("render.write_ms." + name, 1e3 * write);
+  f.add("render.export_share." + name, (readback + encode + write) / exported);
   f.add("render.export_ratio." + name, exported / frame);
   f.add("render.png_kb." + name, png_bytes / 1e3);
   f.add("render.sequence_frame_ms." + name, 1e3 * sequence);
