@@ -253,7 +253,7 @@ void draw_legend(DrawList& dl, const Font& font, const Rect& area, const std::ve
 }
 
 void draw_colorbar(DrawList& dl, const Font& font, const Rect& bar, double lo, double hi, const std::string& label,
-                   Color (*map)(double)) {
+                   Color (*map)(double), bool log10_ticks) {
   const int steps = 64;
   for (int i = 0; i < steps; ++i) {
     const float y0 = bar.bottom() - bar.h * static_cast<float>(i) / steps;
@@ -261,11 +261,19 @@ void draw_colorbar(DrawList& dl, const Font& font, const Rect& bar, double lo, d
     dl.rect_filled(bar.x, y1, bar.right(), y0, map((i + 0.5) / steps));
   }
   dl.rect_outline(bar.x, bar.y, bar.right(), bar.bottom(), colors::kAxis, 1.0f);
-  const auto ticks = nice_ticks(lo, hi, 5);
+  std::vector<double> ticks;
+  if (log10_ticks) {
+    for (double t = std::ceil(lo); t <= hi; t += 1) ticks.push_back(t);
+  } else {
+    ticks = nice_ticks(lo, hi, 5);
+  }
   for (double t : ticks) {
     const float y = bar.bottom() - static_cast<float>((t - lo) / (hi - lo)) * bar.h;
     dl.line(Eigen::Vector2f(bar.right(), y), Eigen::Vector2f(bar.right() + 4, y), colors::kAxis, 1.0f);
-    font.draw(dl, {bar.right() + 7, y}, tick_label(t, tick_step(ticks)), {.size = 13, .align_y = 0.5f});
+    char text[32];
+    if (log10_ticks) std::snprintf(text, sizeof text, "%g", std::pow(10.0, t));
+    const std::string tick = log10_ticks ? std::string(text) : tick_label(t, tick_step(ticks));
+    font.draw(dl, {bar.right() + 7, y}, tick, {.size = 13, .align_y = 0.5f});
   }
   font.draw(dl, {bar.x, bar.y - 8}, label, {.size = 14, .align_y = 1.0f});
 }

@@ -78,8 +78,9 @@ void draw_legend(DrawList& dl, const Font& font, const Rect& area, const std::ve
 // The cells of a 2-D midpoint grid (engine/outcomes/outcome_grid.hpp), into the current 2-D
 // layer: cell k (row k of grid.points) filled with color(k), skipped where that is transparent.
 void draw_grid_cells(DrawList& dl, const OutcomeGrid& grid, const std::function<Color(Eigen::Index)>& color);
-// A vertical colour bar with ticks for values lo..hi.
+// A vertical colour bar with ticks for values lo..hi; with `log10_ticks` lo..hi are decades and
+// each whole one is labelled with its value (0.001, 0.01, 0.1, 1).
 void draw_colorbar(DrawList& dl, const Font& font, const Rect& bar, double lo, double hi, const std::string& label,
-                   Color (*map)(double));
+                   Color (*map)(double), bool log10_ticks = false);
 
 }  // namespace es::ui

@@ -27,24 +27,57 @@ std::string axis_label(const OutcomeViewData& d, std::size_t i) {
   return d.unit.empty() ? s : s + " [" + d.unit + "]";
 }
 
-void draw_heatmap(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam) {
-  const OutcomeGrid grid = OutcomeGrid::make(cam.lo(), cam.hi(), 140);
-  const Vec logp = outcome_log_density(*d.update, grid.points);
+// The colour scale of a density map: p/max on a linear scale, or log10(p/max) over kLogDecades
+// decades when the linear one would leave the map dark: a density peaked in a few cells (or
+// pushed to the border of the domain by a large mu) has p/max below 0.05 on most of the domain,
+// which the linear scale draws in one colour.
+constexpr double kLogDecades = 3.0;
+struct DensityScale {
+  bool log = false;
+  double value(double log_ratio) const {  // log_ratio = ln(p/max) <= 0, mapped to [0, 1]
+    return log ? std::clamp(1.0 + log_ratio / (std::log(10.0) * kLogDecades), 0.0, 1.0) : std::exp(log_ratio);
+  }
+};
+
+// The density over the camera's view (140 cells per axis), relative to its maximum inside the
+// update's integration domain, and the scale it is drawn on.
+struct DensityMap {
+  OutcomeGrid grid;
+  Vec log_ratio;  // ln(p/max); -inf outside the domain
+  DensityScale scale;
+};
+
+DensityMap density_map(const OutcomeViewData& d, const Camera2D& cam) {
+  DensityMap m{OutcomeGrid::make(cam.lo(), cam.hi(), 140), Vec(), {}};
+  const Vec logp = outcome_log_density(*d.update, m.grid.points);
   // The density is defined on the update's integration domain (eq. 7's integral) only: outside
   // it the features fade to zero and exp(-mu.phi/beta) is no density of anything, so the map is
   // drawn, and scaled to its maximum, inside the domain.
   const LastUpdate& u = *d.update;
   const bool bounded = u.domain_lo.size() == 2 && u.domain_hi.size() == 2;
   auto inside = [&](Eigen::Index k) {
-    const auto o = grid.points.row(k).transpose();
+    const auto o = m.grid.points.row(k).transpose();
     return !bounded || ((o.array() >= u.domain_lo.array()).all() && (o.array() <= u.domain_hi.array()).all());
   };
   double top = -std::numeric_limits<double>::infinity();
   for (Eigen::Index k = 0; k < logp.size(); ++k) {
     if (inside(k)) top = std::max(top, logp[k]);
   }
-  draw_grid_cells(dl, grid, [&](Eigen::Index k) {
-    return inside(k) ? viridis(std::exp(logp[k] - top)) : colors::kTransparent;  // relative to the maximum
+  m.log_ratio = Vec::Constant(logp.size(), -std::numeric_limits<double>::infinity());
+  Eigen::Index cells = 0, visible = 0;
+  for (Eigen::Index k = 0; k < logp.size(); ++k) {
+    if (!inside(k)) continue;
+    m.log_ratio[k] = logp[k] - top;
+    ++cells;
+    visible += m.log_ratio[k] > std::log(0.05);
+  }
+  m.scale.log = cells > 0 && 10 * visible < cells;
+  return m;
+}
+
+void draw_heatmap(DrawList& dl, const DensityMap& m) {
+  draw_grid_cells(dl, m.grid, [&](Eigen::Index k) {
+    return std::isfinite(m.log_ratio[k]) ? viridis(m.scale.value(m.log_ratio[k])) : colors::kTransparent;
   });
 }
 
@@ -145,7 +178,11 @@ void draw_2d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const 
   const bool density = has_density(d);
   if (!density) draw_grid(dl, cam);
   dl.begin_layer(cam.transform(), cam.viewport);
-  if (density) draw_heatmap(dl, d, cam);
+  DensityMap map;
+  if (density) {
+    map = density_map(d, cam);
+    draw_heatmap(dl, map);
+  }
   if (d.lo.size() == 2 && d.hi.size() == 2) {
     // The bounded outcome domain of the task.
     dl.rect_outline(static_cast<float>(d.lo.x()), static_cast<float>(d.lo.y()), static_cast<float>(d.hi.x()),
@@ -176,12 +213,24 @@ void draw_2d(DrawList& dl, const OutcomeViewData& d, const Camera2D& cam, const 
   }
   std::vector<Eigen::Vector2f> occupied;
   for (Eigen::Index i = 0; i < d.points.rows(); ++i) occupied.push_back(cam.to_pixel({d.points(i, 0), d.points(i, 1)}));
+  // The bright part of the density map is data too: a peak the legend covered (a density pushed
+  // to the border of its domain) would leave the map dark everywhere else.
+  for (Eigen::Index k = 0; k < map.log_ratio.size(); ++k) {
+    if (std::isfinite(map.log_ratio[k]) && map.scale.value(map.log_ratio[k]) > 0.5) {
+      occupied.push_back(cam.to_pixel({map.grid.points(k, 0), map.grid.points(k, 1)}));
+    }
+  }
   const int corner = emptiest_corner(font, cam.viewport, legend, occupied, {0, 1, 2, 3});
   draw_legend(dl, font, cam.viewport, legend, corner);
   if (collapsed(d, cam)) draw_inset(dl, d, cam, font, legend_rect(font, cam.viewport, legend, corner), occupied);
   if (density) {
     const Rect& a = cam.viewport;
-    draw_colorbar(dl, font, Rect{a.right() + 18, a.y + 24, 16, a.h - 24}, 0.0, 1.0, "p(o)/max", viridis);
+    if (map.scale.log) {
+      draw_colorbar(dl, font, Rect{a.right() + 18, a.y + 24, 16, a.h - 24}, -kLogDecades, 0.0, "p(o)/max", viridis,
+                    /*log10_ticks=*/true);
+    } else {
+      draw_colorbar(dl, font, Rect{a.right() + 18, a.y + 24, 16, a.h - 24}, 0.0, 1.0, "p(o)/max", viridis);
+    }
   }
 }
 
@@ -328,6 +377,11 @@ Vec outcome_log_density(const LastUpdate& u, const Mat& points) {
     out[i] = (c >= 0 && c < u.mu.size()) ? -u.mu[c] / u.beta : -1e300;
   }
   return out;
+}
+
+bool OutcomeView::density_on_log_scale(const OutcomeViewData& data, const Camera2D& cam) {
+  if (!has_density(data) || data.finite || data.points.cols() == 1) return false;  // no 2-D map
+  return density_map(data, cam).scale.log;
 }
 
 Camera2D OutcomeView::default_camera(const OutcomeViewData& d, const Rect& panel) {

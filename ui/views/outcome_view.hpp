@@ -39,6 +39,10 @@ class OutcomeView {
   static Camera2D default_camera(const OutcomeViewData& data, const Rect& panel);
   static void draw(DrawList& dl, const OutcomeViewData& data, const Camera2D& cam, const Rect& panel,
                    const Font& font = default_font());
+  // Whether the 2-D density map is drawn on a log scale (3 decades of p/max, the colour bar
+  // ticked 0.001 ... 1): when under a tenth of the integration domain in view is above 5% of the
+  // peak, which a linear scale would draw in one dark colour. False without a density.
+  static bool density_on_log_scale(const OutcomeViewData& data, const Camera2D& cam);
 };
 
 }  // namespace es::ui
