@@ -108,8 +108,14 @@ void draw_axes(DrawList& dl, const Font& font, const Camera2D& cam, const AxesLa
     font.draw(dl, {a.x + 0.5f * a.w, a.bottom() + 30}, labels.x, {.size = s.label_text, .align_x = 0.5f});
   }
   if (!labels.y.empty()) {
+    // Centred on the axes, it may reach 20 px past their top and bottom (into the title's and
+    // the x labels' rows); a longer label on small axes (the window's plots) is set smaller, to
+    // 60% of its size at least, rather than cut off by the panel.
+    const float room = a.h + 40.0f;
+    const float length = font.measure(labels.y, s.label_text).x();
+    const float size = length > room ? std::max(0.6f * s.label_text, s.label_text * room / length) : s.label_text;
     font.draw(dl, {a.x - 14 - widest, a.y + 0.5f * a.h}, labels.y,
-              {.size = s.label_text, .align_x = 0.5f, .align_y = 1.0f, .angle = std::numbers::pi_v<float> / 2});
+              {.size = size, .align_x = 0.5f, .align_y = 1.0f, .angle = std::numbers::pi_v<float> / 2});
   }
   if (!labels.title.empty()) {
     font.draw(dl, {a.x + 0.5f * a.w, a.y - 12}, labels.title, {.size = s.title_text, .align_x = 0.5f, .align_y = 1.0f});
