@@ -123,6 +123,7 @@ struct Item {
 // end (the first free of eight positions, else the least covered).
 class LabelPlacer {
  public:
+  static constexpr float kLabelGap = 4;
   explicit LabelPlacer(const Rect& area) : area_(area) {}
   void occupy(const Rect& r) { taken_.push_back(r); }
   void occupy_point(const Eigen::Vector2f& p, float r) { occupy({p.x() - r, p.y() - r, 2 * r, 2 * r}); }
@@ -147,7 +148,8 @@ class LabelPlacer {
       if (cost < best) best = cost, best_at = {r.x, r.y};
       if (cost == 0) break;
     }
-    occupy({best_at.x(), best_at.y(), size.x(), size.y()});
+    // With a gap on either side: labels side by side that merely touch read as one ("316β=1000").
+    occupy({best_at.x() - kLabelGap, best_at.y(), size.x() + 2 * kLabelGap, size.y()});
     return best_at;
   }
 
