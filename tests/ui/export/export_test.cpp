@@ -308,6 +308,24 @@ TEST(Export, PngEncodingIsLosslessOnLargeFrames) {
   EXPECT_EQ(read_png(path).rgba, img.rgba) << "noise";
 }
 
+// Rows are packed four pixels at a time and the rest one by one: a translucent pixel among the
+// last ones of a row (643 = 4 x 160 + 3) makes the image RGBA as surely as one among the first.
+TEST(Export, PngEncodingFindsATranslucentPixelAnywhereInARow) {
+  for (const int x : {0, 639, 640, 642}) {
+    Image img;
+    img.width = 643;
+    img.height = 3;
+    img.rgba.assign(static_cast<std::size_t>(img.width) * img.height * 4, 200);
+    for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    img.pixel(x, 1)[3] = 7;
+    const std::string png = encode_png(img);
+    EXPECT_EQ(static_cast<int>(png[25]), 6) << "RGBA, for the pixel at x = " << x;
+    const fs::path path = fs::path(ES_TEST_OUTPUT_DIR) / ("translucent_" + std::to_string(x) + ".png");
+    write_png(path, img);
+    EXPECT_EQ(read_png(path).rgba, img.rgba) << x;
+  }
+}
+
 // Frames written while the next one is made: each file whole, and a write that failed is reported
 // by the next call (write or finish), never lost.
 TEST(Export, PngSequenceWriterWritesEachFileAndReportsAFailedOne) {
