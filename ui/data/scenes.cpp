@@ -39,6 +39,14 @@ std::size_t trace_threads(std::size_t n) {
   return std::clamp<std::size_t>(std::min(cores, n), 1, static_cast<std::size_t>(limits::kMaxThreads));
 }
 
+std::unique_ptr<ThreadPool> trace_pool(std::size_t n, const ThreadFactory& factory) {
+  try {
+    return std::make_unique<ThreadPool>(trace_threads(n), factory);
+  } catch (const std::runtime_error&) {
+    return std::make_unique<ThreadPool>(1);  // starts no worker, so it cannot fail
+  }
+}
+
 std::uint64_t rollout_seed(const RunData& run, int trial, int iteration, int sample) {
   const std::uint64_t trial_seed = mix_seed(run.seed, static_cast<std::uint64_t>(trial));
   return mix_seed(mix_seed(trial_seed, static_cast<std::uint64_t>(iteration)), static_cast<std::uint64_t>(sample));

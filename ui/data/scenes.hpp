@@ -27,6 +27,9 @@ OutcomeViewData outcome_data(const RunData& run, int trial, int iteration = -1);
 
 // Threads simulate_traces uses for n rollouts: the machine's cores, at most n.
 std::size_t trace_threads(std::size_t n);
+// The pool simulate_traces runs on: trace_threads(n) threads, or the calling thread alone where the
+// system refuses a worker (a process at its thread limit still gets its pictures, only slower).
+std::unique_ptr<ThreadPool> trace_pool(std::size_t n, const ThreadFactory& factory = {});
 
 // The samples of `trial` at `iteration` simulated again, as traces of the run's task's type
 // (each task's pictures in ui/scenes/ ask for their own), on every core (each rollout its own
@@ -38,8 +41,8 @@ std::vector<Trace> simulate_traces(const RunData& run, int trial, int iteration,
   const auto task = task_for_run(run);
   const auto n = static_cast<std::size_t>(ts.theta.rows());
   std::vector<Trace> traces(n);
-  ThreadPool pool(trace_threads(n));
-  pool.parallel_for(n, [&](std::size_t i) {
+  const auto pool = trace_pool(n);
+  pool->parallel_for(n, [&](std::size_t i) {
     const auto row = static_cast<Eigen::Index>(i);
     const Rollout r = task->rollout(ts.theta.row(row).transpose(),
                                     rollout_seed(run, ts.trial, ts.iteration, static_cast<int>(i)), true);

@@ -8,7 +8,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
+#include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -374,6 +377,23 @@ TEST(Export, TracesSimulatedOnSeveralThreadsAreTheSerialOnes) {
     for (std::size_t k = 0; k < serial->joints.size(); ++k) EXPECT_EQ(traces[i].joints[k], serial->joints[k]) << i;
   }
   EXPECT_THROW(simulate_traces<ReacherTrace>(load_run(tiny_run("puck", "reps")), 0, -1, "reacher"), InputError);
+}
+
+// A process that may start no more threads still gets its pictures: the pool falls back to the
+// calling thread (the refusal is not an error the user sees) and every rollout is still run.
+TEST(Export, TracesFallBackToTheCallingThreadWhereNoWorkerStarts) {
+  const ThreadFactory refuse = [](std::function<void()>) -> std::thread {
+    throw std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again), "refused");
+  };
+  const auto pool = trace_pool(8, refuse);
+  ASSERT_NE(pool, nullptr);
+  EXPECT_EQ(pool->size(), 1u);
+  std::vector<int> ran(8, 0);
+  pool->parallel_for(ran.size(), [&](std::size_t i) { ran[i] += 1; });
+  EXPECT_EQ(ran, std::vector<int>(8, 1));
+  if (trace_threads(8) > 1) {
+    EXPECT_EQ(trace_pool(8)->size(), trace_threads(8));
+  }
 }
 
 // export --frames: one frame per kept iteration (the last 1, every 3rd), numbered from 0 for a
