@@ -26,6 +26,15 @@ void line(std::ostream& out, const std::string& what, double seconds, const std:
 std::string ratio_text(const char* what, double r);
 // "1thread", "2threads": the suffix of figure names.
 std::string threads_name(int n);
+// The vector instructions this binary was compiled for (CMakeLists.txt, ES_SIMD): "baseline" or
+// "x86-64-v3". Figures of the two builds differ (README, "Performance"), so bench names it.
+constexpr const char* vector_instructions() {
+#if defined(__AVX2__) && defined(__FMA__)
+  return "x86-64-v3";
+#else
+  return "baseline";
+#endif
+}
 
 // CPU seconds of one `algo` update on the samples of `it` (an iteration of `learner`), the update
 // object kept from call to call as a run keeps it.

@@ -44,6 +44,7 @@ void add_bench_command(CLI::App& app) {
     options->min_seconds = number_flag("--min-seconds", *min_seconds, 0.001, 600);
     if (!json->empty()) check_writable_file(*json, "--json");  // before minutes of measuring
     bench::BenchFigures figures;
+    std::cout << "build: ES_SIMD=" << bench::vector_instructions() << "\n";
     for (const auto& s : bench_sections()) {
       if (only->empty() || s.name == *only) s.run(std::cout, *options, figures);
     }
@@ -51,6 +52,7 @@ void add_bench_command(CLI::App& app) {
       nlohmann::ordered_json j;
       j["threads"] = options->threads;
       j["min_seconds"] = options->min_seconds;
+      j["vector_instructions"] = bench::vector_instructions();
       j["clock"] = "1thread figures and updates: process CPU time; the others: wall time";
       j["figures"] = figures.to_json();
       write_file_atomically(*json, j.dump(2) + "\n");
