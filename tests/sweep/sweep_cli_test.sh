@@ -59,24 +59,32 @@ rc=0
 grep -q '8 points: 0 done, 0 running, 8 missing' "$T/out" || fail "status: $(cat "$T/out")"
 
 # SIGTERM (what scancel sends) half way through point 2, an Empowered point: no lock, no point.
-"$EMP" sweep run "$D" --shard 2/8 --threads 1 2>"$T/run.log" &
+# The same plan with 10x the iterations (2-3 s a point): the test's 30 iterations last 0.3 s, and
+# a loaded machine could finish one between seeing its lock and sending the signal.
+L="$T/long"
+sed 's/"iterations": 30,/"iterations": 300,/' "$T/grown.json" >"$T/long.json"
+grep -q '"iterations": 300,' "$T/long.json" || fail "no iterations to lengthen in $T/grown.json"
+"$EMP" sweep plan --preset "$T/long.json" --out "$L" >/dev/null
+"$EMP" sweep run "$L" --shard 2/8 --threads 1 2>"$T/run.log" &
 pid=$!
-wait_for 60 lock_of "$D" 2 >/dev/null || fail "point 2 never started: $(cat "$T/run.log")"
-"$EMP" sweep status "$D" >"$T/out" || true
+wait_for 60 lock_of "$L" 2 >/dev/null || fail "point 2 never started: $(cat "$T/run.log")"
+"$EMP" sweep status "$L" >"$T/out" || true
 grep -q '1 running' "$T/out" || fail "status did not see point 2 running: $(cat "$T/out")"
 grep -q "running id 2 on $(hostname) (pid $pid)" "$T/out" || fail "status did not name the run: $(cat "$T/out")"
 kill -TERM "$pid"
 rc=0
 wait "$pid" || rc=$?
 [ "$rc" -eq 143 ] || fail "sweep run ended with $rc after SIGTERM, not 143 (killed by the signal)"
-[ -z "$(lock_of "$D" 2)" ] || fail "SIGTERM left point 2's lock"
-[ ! -e "$D/points/$(hash_of "$D" 2)" ] || fail "point 2 finished before SIGTERM: make it longer"
-"$EMP" sweep status "$D" >"$T/out" || true
+[ -z "$(lock_of "$L" 2)" ] || fail "SIGTERM left point 2's lock"
+[ ! -e "$L/points/$(hash_of "$L" 2)" ] || fail "point 2 finished before SIGTERM: make it longer"
+"$EMP" sweep status "$L" >"$T/out" || true
 grep -q '8 points: 0 done, 0 running, 8 missing' "$T/out" || fail "status after SIGTERM: $(cat "$T/out")"
-"$EMP" sweep run "$D" --shard 2/8 --threads 1 2>"$T/run.log" || fail "rerun of shard 2/8 failed"
-[ -z "$(compgen -G "$D/points/.*")" ] || fail "the rerun left the killed run's temporary: $(ls -a "$D/points")"
-[ -f "$D/points/$(hash_of "$D" 2)/summary.json" ] || fail "the rerun did not finish point 2"
+"$EMP" sweep run "$L" --shard 2/8 --threads 1 2>"$T/run.log" || fail "rerun of shard 2/8 failed"
+[ -z "$(compgen -G "$L/points/.*")" ] || fail "the rerun left the killed run's temporary: $(ls -a "$L/points")"
+[ -f "$L/points/$(hash_of "$L" 2)/summary.json" ] || fail "the rerun did not finish point 2"
 grep -q '1/1 done' "$T/run.log" || fail "no progress: $(cat "$T/run.log")"
+# Point 2 of the test's own plan, for the merge of a partial sweep below.
+"$EMP" sweep run "$D" --shard 2/8 --threads 1 2>"$T/run.log" || fail "shard 2/8 of $D failed"
 
 # Merge of a partial sweep: the rows there are, the missing ids listed.
 "$EMP" sweep merge "$D" >"$T/out" 2>"$T/err" || fail "merge of a partial sweep failed"
