@@ -18,8 +18,12 @@ TEST(AppInput, DraggingTheBetaSliderChangesTheSessionsBeta) {
   const auto r = h.app().widget("beta");
   ASSERT_TRUE(r);
   // From the left end (beta = 0) to 60 % of the slider: a logarithmic value in the thousands.
+  // Every frame of the drag sends its beta, and a snapshot taken between two of them shows a value
+  // from the way there (12, seen once in CI): wait for the end of the drag's range.
   h.drag(h.left_of("beta"), ImVec2(r->min.x + 0.6f * (r->max.x - r->min.x), r->center().y));
-  ASSERT_TRUE(h.wait_for([](const Snapshot& s) { return s.config.update.beta > 0; }));
+  ASSERT_TRUE(h.wait_for([](const Snapshot& s) { return s.config.update.beta > 100.0; }))
+      << "beta " << h.state().learners.active_snapshot()->config.update.beta << " after the drag";
+  h.frame(3);
   const double beta = h.state().learners.active_snapshot()->config.update.beta;
   EXPECT_GT(beta, 100.0);
   EXPECT_LT(beta, 1e5);
