@@ -73,7 +73,8 @@ void learner_section(AppState& st, const Snapshot& s) {
   st.remember("beta");
   ImGui::EndDisabled();
   help_marker(
-      "Outcome-entropy trade-off of Empowered Skills, in reward units.\n0 at the left end, then 1 .. 1e5 "
+      "Outcome-entropy trade-off of Empowered Skills, in the paper's units: the beta of --beta, the "
+      "presets and Tables I and II (the task turns it into reward units).\n0 at the left end, then 1 .. 1e5 "
       "on a log scale. Applies from the next iteration.");
 
   float epsilon = static_cast<float>(req.epsilon.value_or(s.config.update.epsilon));
