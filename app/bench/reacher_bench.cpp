@@ -12,6 +12,7 @@
 #include "engine/algorithms/algorithm_registry.hpp"
 #include "engine/algorithms/empowered_dual_reference.hpp"
 #include "engine/algorithms/empowered_update.hpp"
+#include "engine/core/matrix_product.hpp"
 #include "engine/core/thread_pool.hpp"
 #include "engine/learning/experiment.hpp"
 #include "engine/learning/learner.hpp"
@@ -124,6 +125,18 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
             fast = solve_on_grid(it.rewards, phi, features, grid, s.epsilon, s.reward_beta(), eta0, &fine, &coarse);
           },
           o.min_seconds);
+      // The same solver with every matrix product Eigen's (what it runs on a CPU without AVX2):
+      // the same numbers, so only the time is compared.
+      allow_avx2_products(false);
+      DualSolution eigen_products;
+      const double eigen_time = cpu_seconds_per_call(
+          [&] {
+            eigen_products =
+                solve_on_grid(it.rewards, phi, features, grid, s.epsilon, s.reward_beta(), eta0, &fine, &coarse);
+          },
+          o.min_seconds);
+      allow_avx2_products(true);
+      const bool same_bits = eigen_products.value == fast.value && eigen_products.weights == fast.weights;
       const double slow_time = cpu_seconds_per_call(
           [&] {
             const ReferenceEmpoweredDual reference(it.rewards, phi, features.evaluate(grid.points),
@@ -137,6 +150,12 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
                     slow_time / fast_time, dw, std::abs(fast.value - slow.value) / std::abs(slow.value));
       line(out, "eq. 7 dual, dense reference solver", slow_time);
       line(out, "eq. 7 dual, the update's solver", fast_time, extra);
+      char products[160];
+      std::snprintf(products, sizeof products, "the solver's products %s: %.2fx as long%s", product_kernel_name(),
+                    eigen_time / fast_time, same_bits ? ", the same bits" : ", DIFFERENT NUMBERS");
+      line(out, "eq. 7 dual, every product Eigen's", eigen_time, products);
+      f.add("reacher.dual_ms.eigen_products", eigen_time * 1e3);
+      f.add("reacher.dual_products_speedup", eigen_time / fast_time);
       f.add("reacher.dual_ms.reference", slow_time * 1e3);
       f.add("reacher.dual_ms.empowered", fast_time * 1e3);
       f.add("reacher.dual_speedup", slow_time / fast_time);

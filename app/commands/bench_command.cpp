@@ -7,6 +7,7 @@
 #include "app/commands/flag_values.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/limits.hpp"
+#include "engine/core/matrix_product.hpp"
 
 namespace es::app {
 
@@ -44,7 +45,8 @@ void add_bench_command(CLI::App& app) {
     options->min_seconds = number_flag("--min-seconds", *min_seconds, 0.001, 600);
     if (!json->empty()) check_writable_file(*json, "--json");  // before minutes of measuring
     bench::BenchFigures figures;
-    std::cout << "build: ES_SIMD=" << bench::vector_instructions() << "\n";
+    std::cout << "build: ES_SIMD=" << bench::vector_instructions()
+              << "; the dual's matrix products: " << product_kernel_name() << "\n";
     for (const auto& s : bench_sections()) {
       if (only->empty() || s.name == *only) s.run(std::cout, *options, figures);
     }
@@ -53,6 +55,7 @@ void add_bench_command(CLI::App& app) {
       j["threads"] = options->threads;
       j["min_seconds"] = options->min_seconds;
       j["vector_instructions"] = bench::vector_instructions();
+      j["dual_products"] = product_kernel_name();  // "avx2" (chosen at run time) or "eigen"
       j["clock"] = "1thread figures and updates: process CPU time; the others: wall time";
       j["figures"] = figures.to_json();
       write_file_atomically(*json, j.dump(2) + "\n");

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "engine/core/matrix_product.hpp"
+
 namespace es {
 
 double sample_kl(const Vec& w) {
@@ -152,7 +154,7 @@ void EmpoweredDual::grid_sums(const Vec& mu, GridSums& out) const {
   if (grid_.factored()) {
     work_a_.noalias() = grid_.x * scaled.asDiagonal();
     out.e.resize(grid_.x.rows(), grid_.y.rows());
-    out.e.noalias() = work_a_ * grid_.y.transpose();
+    matrix_product(MatrixView::of(work_a_), MatrixView::of(grid_.y.transpose()), out.e);
   } else {
     out.e.resize(grid_.dense.rows(), 1);
     out.e.noalias() = grid_.dense * scaled;
@@ -195,7 +197,8 @@ Vec EmpoweredDual::grid_mean(const GridSums& g) const {
   const auto e = g.e.block(g.i0, g.j0, g.ni, g.nj);
   if (grid_.factored()) {
     auto ey = work_b_.topRows(g.ni);
-    ey.noalias() = e * grid_.y.middleRows(g.j0, g.nj);  // (i, k): sum_j E(i, j) Y_k(j)
+    matrix_product(MatrixView::of(e), MatrixView::of(grid_.y.middleRows(g.j0, g.nj)),
+                   ey);  // (i, k): sum_j E(i, j) Y_k(j)
     return grid_.x.middleRows(g.i0, g.ni).cwiseProduct(ey).colwise().sum().transpose() / g.sum;
   }
   return grid_.dense.middleRows(g.i0, g.ni).transpose() * e.col(0) / g.sum;
@@ -219,7 +222,7 @@ Mat EmpoweredDual::grid_covariance(const GridSums& g, const Vec& mean) const {
   if (grid_.factored()) {
     // (j, p): sum_i E(i, j) X_k(i) X_l(i)
     auto t = work_t_.topRows(g.nj);
-    t.noalias() = e.transpose() * pair_x_.middleRows(g.i0, g.ni);
+    matrix_product(MatrixView::of(e.transpose()), MatrixView::of(pair_x_.middleRows(g.i0, g.ni)), t);
     const Vec second = pair_y_.middleRows(g.j0, g.nj).cwiseProduct(t).colwise().sum().transpose() / g.sum;
     Eigen::Index p = 0;
     for (Eigen::Index l = 0; l < K; ++l) {
