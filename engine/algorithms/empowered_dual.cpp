@@ -125,7 +125,9 @@ double shifted_exp(Mat& x, double max) {
   constexpr double kNegligible = -50.0;
   const Eigen::Index significant = (x.array() > max + kNegligible).count();
   if (2 * significant > x.size()) {
-    // Mostly significant: Eigen's vectorised exponential everywhere, then the zeros.
+    // Mostly significant: one pass over the whole grid. Eigen evaluates this expression cell by
+    // cell with std::exp (the bool mask is not vectorisable); its packet exp, tried, was no
+    // faster on SSE2, and would change the numbers.
     x = (x.array() - max).exp() * (x.array() > max + kNegligible).cast<double>();
   } else {
     // Concentrated: one exponential per significant cell only.

@@ -22,7 +22,8 @@
 //
 // The grid sums cost C * K per evaluation and C * K^2 / 2 per Hessian (C = 4096 cells on the
 // reacher): features factored per axis (outcomes/grid_features.hpp) turn them into products of
-// 64 x K matrices; the slow dense form of the same solver is kept in
+// 64 x K matrices (engine/core/matrix_product.hpp: AVX2 where the CPU has it, Eigen's bits
+// everywhere); the slow dense form of the same solver is kept in
 // empowered_dual_reference.hpp as the reference the tests and the bench compare against.
 #include "engine/core/types.hpp"
 #include "engine/outcomes/grid_features.hpp"
