@@ -123,8 +123,12 @@ namespace {
 // exp(x - max x) in place, with exact zeros below max - 50 (see GridSums); returns the sum.
 double shifted_exp(Mat& x, double max) {
   constexpr double kNegligible = -50.0;
-  const Eigen::Index significant = (x.array() > max + kNegligible).count();
-  if (2 * significant > x.size()) {
+  // Counted in doubles (0 or 1, exact): a loop the compiler vectorises, where Eigen's count()
+  // of a comparison is a compare and a branch per cell.
+  const double threshold = max + kNegligible;
+  double significant = 0;
+  for (Eigen::Index c = 0; c < x.size(); ++c) significant += x.data()[c] > threshold ? 1.0 : 0.0;
+  if (2 * significant > static_cast<double>(x.size())) {
     // Mostly significant: one pass over the whole grid. Eigen evaluates this expression cell by
     // cell with std::exp (the bool mask is not vectorisable); its packet exp, tried, was no
     // faster on SSE2, and would change the numbers.
@@ -140,9 +144,8 @@ double shifted_exp(Mat& x, double max) {
 }
 
 // [first, first + count) of the entries of v that are not zero (count 0 if none).
-void nonzero_span(const Eigen::Ref<const Eigen::Array<bool, Eigen::Dynamic, 1>>& v, Eigen::Index& first,
-                  Eigen::Index& count) {
-  Eigen::Index lo = 0, hi = v.size();
+void nonzero_span(const std::vector<double>& v, Eigen::Index& first, Eigen::Index& count) {
+  Eigen::Index lo = 0, hi = static_cast<Eigen::Index>(v.size());
   while (lo < hi && !v[lo]) ++lo;
   while (hi > lo && !v[hi - 1]) --hi;
   first = lo;
@@ -166,10 +169,27 @@ void EmpoweredDual::grid_sums(const Vec& mu, GridSums& out) const {
   out.log_partition = m + std::log(out.sum);
   // Counted after the fact, so that gather() fills exactly this many rows whatever the
   // exponentials gave (a NaN at a diverging trial point counts as nonzero).
-  const auto nonzero = (out.e.array() != 0.0);
-  out.nonzero = nonzero.count();
-  nonzero_span(nonzero.rowwise().any(), out.i0, out.ni);
-  nonzero_span(nonzero.colwise().any().transpose(), out.j0, out.nj);
+  // One pass for the count and both spans, in doubles as above (Eigen's count() and
+  // rowwise().any() of a comparison walk the grid three times, a branch per cell).
+  const Eigen::Index nx = out.e.rows(), ny = out.e.cols();
+  nonzero_rows_.assign(static_cast<std::size_t>(nx), 0.0);
+  nonzero_cols_.assign(static_cast<std::size_t>(ny), 0.0);
+  double* rows = nonzero_rows_.data();
+  double nonzero = 0;
+  for (Eigen::Index j = 0; j < ny; ++j) {
+    const double* col = out.e.data() + j * nx;
+    double in_col = 0;
+    for (Eigen::Index i = 0; i < nx; ++i) {
+      const double nz = col[i] != 0.0 ? 1.0 : 0.0;
+      in_col += nz;
+      rows[i] = std::max(rows[i], nz);
+    }
+    nonzero_cols_[static_cast<std::size_t>(j)] = in_col;
+    nonzero += in_col;
+  }
+  out.nonzero = static_cast<Eigen::Index>(nonzero);
+  nonzero_span(nonzero_rows_, out.i0, out.ni);
+  nonzero_span(nonzero_cols_, out.j0, out.nj);
 }
 
 void EmpoweredDual::gather(const GridSums& g, Eigen::Ref<Mat> phi, Vec& e) const {

@@ -25,6 +25,8 @@
 // 64 x K matrices (engine/core/matrix_product.hpp: AVX2 where the CPU has it, Eigen's bits
 // everywhere); the slow dense form of the same solver is kept in
 // empowered_dual_reference.hpp as the reference the tests and the bench compare against.
+#include <vector>
+
 #include "engine/core/types.hpp"
 #include "engine/outcomes/grid_features.hpp"
 
@@ -149,7 +151,8 @@ class EmpoweredDual {
   // Matrix-product workspaces of the grid sums, allocated once at their largest (products write
   // into their top rows); a dual is used by one thread.
   mutable Mat work_a_, work_b_, work_t_, work_g_;
-  mutable Mat grid_e_[2];  // the exponentials of solve()'s current and trial points
+  mutable Mat grid_e_[2];                                    // the exponentials of solve()'s current and trial points
+  mutable std::vector<double> nonzero_rows_, nonzero_cols_;  // grid_sums()' flags per row and column
   DualWorkspace* workspace_ = nullptr;
   Mat* buffer(int i);
 };
