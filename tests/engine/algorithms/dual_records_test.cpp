@@ -9,6 +9,7 @@
 
 #include "engine/algorithms/empowered_dual_reference.hpp"
 #include "engine/algorithms/empowered_update.hpp"
+#include "engine/core/matrix_product.hpp"
 
 namespace es {
 namespace {
@@ -150,6 +151,28 @@ TEST(DualRecords, SolvesAreDeterministicWithAndWithoutAWorkspace) {
     EXPECT_EQ((a.mu - b.mu).cwiseAbs().maxCoeff(), 0.0) << r.name;
     EXPECT_EQ((a.weights - b.weights).cwiseAbs().maxCoeff(), 0.0) << r.name;
     EXPECT_EQ(a.iterations, b.iterations) << r.name;
+  }
+}
+
+// The AVX2 product kernel (engine/core/matrix_product.hpp) must not move a number: every recorded
+// update, solved with it and with every product Eigen's, gives the same bits, iterations and all.
+TEST(DualRecords, TheAvx2ProductsGiveTheSameBitsAsEigens) {
+  if (!cpu_has_avx2()) GTEST_SKIP() << "this CPU has no AVX2 (or the build targets it already)";
+  struct RestoreAvx2 {
+    ~RestoreAvx2() { allow_avx2_products(true); }
+  } restore;
+  for (const Record& r : records()) {
+    allow_avx2_products(true);
+    const DualSolution avx2 = solve_on_grid(r.R, r.phi, r.features, r.grid, r.epsilon, r.beta, r.eta0);
+    allow_avx2_products(false);
+    const DualSolution eigen = solve_on_grid(r.R, r.phi, r.features, r.grid, r.epsilon, r.beta, r.eta0);
+    EXPECT_EQ(avx2.value, eigen.value) << r.name;
+    EXPECT_EQ(avx2.eta, eigen.eta) << r.name;
+    EXPECT_TRUE(avx2.mu == eigen.mu) << r.name;
+    EXPECT_TRUE(avx2.weights == eigen.weights) << r.name;
+    EXPECT_TRUE(avx2.grid_density == eigen.grid_density) << r.name;
+    EXPECT_EQ(avx2.iterations, eigen.iterations) << r.name;
+    EXPECT_EQ(avx2.hessian_evaluations, eigen.hessian_evaluations) << r.name;
   }
 }
 
