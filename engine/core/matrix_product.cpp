@@ -9,10 +9,6 @@ namespace {
 
 using Index = Eigen::Index;
 
-double at(const MatrixView& m, Index r, Index c) {
-  return m.data[r * m.row_stride + c * m.col_stride];
-}
-
 // Eigen's product on the same view, in the form the dual wrote it before (dst.noalias() = A * B,
 // with A mapped as the transpose it was when its rows are contiguous), so that the fallback is
 // bit for bit the old code.
@@ -43,6 +39,10 @@ void eigen_product(const MatrixView& A, const MatrixView& B, Eigen::Ref<Mat> C) 
 
 #if defined(__x86_64__) && !defined(__AVX2__)
 #define ES_AVX2_KERNEL 1
+
+double at(const MatrixView& m, Index r, Index c) {
+  return m.data[r * m.row_stride + c * m.col_stride];
+}
 
 using v4d = double __attribute__((vector_size(32)));
 using v2d = double __attribute__((vector_size(16)));
