@@ -37,7 +37,9 @@ void eigen_product(const MatrixView& A, const MatrixView& B, Eigen::Ref<Mat> C) 
   }
 }
 
-#if defined(__x86_64__) && !defined(__AVX2__)
+// Not where the build itself targets AVX2 or FMA: Eigen's own kernel then uses them (x86-64-v3),
+// and the compiler could fuse this kernel's multiply-adds.
+#if defined(__x86_64__) && !defined(__AVX2__) && !defined(__FMA__)
 #define ES_AVX2_KERNEL 1
 
 double at(const MatrixView& m, Index r, Index c) {
