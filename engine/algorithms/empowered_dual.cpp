@@ -132,7 +132,7 @@ double shifted_exp(Mat& x, double max) {
     // Mostly significant: one pass over the whole grid. Eigen evaluates this expression cell by
     // cell with std::exp (the bool mask is not vectorisable); its packet exp, tried, was no
     // faster on SSE2, and would change the numbers.
-    x = (x.array() - max).exp() * (x.array() > max + kNegligible).cast<double>();
+    x = (x.array() - max).exp() * (x.array() > threshold).cast<double>();
   } else {
     // Concentrated: one exponential per significant cell only.
     for (Eigen::Index c = 0; c < x.size(); ++c) {

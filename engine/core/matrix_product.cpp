@@ -136,20 +136,14 @@ __attribute__((target("avx2"))) void product_avx2(const MatrixView& A, const Mat
     // time; a column past the last group of 4 in order of k).
     const Index peeled = depth & ~Index(7);
     const v2d zero2 = {0.0, 0.0};
+    auto step = [&](Index k, Index c) { return v2d{at(A, r, k), at(A, r + 1, k)} * at(B, k, c); };
     for (Index c = 0; c < n; ++c) {
+      // A column past the last group of 4 sums in order of k: no split, and +0 + +0 adds nothing.
+      const Index split_end = c < col_panels * 4 ? peeled : 0;
       v2d even = zero2, odd = zero2;
-      const bool split = c < col_panels * 4;
-      for (Index k = 0; k < depth; ++k) {
-        const v2d x = {at(A, r, k), at(A, r + 1, k)};
-        const v2d y = x * at(B, k, c);
-        if (split && k < peeled && (k & 1)) {
-          odd += y;
-        } else {
-          if (split && k == peeled) even += odd;
-          even += y;
-        }
-      }
-      if (split && peeled == depth) even += odd;
+      for (Index k = 0; k < split_end; ++k) (k & 1 ? odd : even) += step(k, c);
+      even += odd;
+      for (Index k = split_end; k < depth; ++k) even += step(k, c);
       const v2d out = zero2 + even;
       C[r + c * ldc] = out[0];
       C[r + 1 + c * ldc] = out[1];
@@ -185,6 +179,11 @@ bool cpu_has_avx2() {
 
 namespace {
 std::atomic<bool> avx2_allowed{true};
+
+// Whether `fastest` uses the AVX2 kernel at all (on the shapes it takes).
+bool avx2_in_use() {
+  return cpu_has_avx2() && avx2_allowed.load(std::memory_order_relaxed);
+}
 }  // namespace
 
 void allow_avx2_products(bool allow) {
@@ -192,14 +191,13 @@ void allow_avx2_products(bool allow) {
 }
 
 const char* product_kernel_name() {
-  return cpu_has_avx2() && avx2_allowed.load(std::memory_order_relaxed) ? "avx2" : "eigen";
+  return avx2_in_use() ? "avx2" : "eigen";
 }
 
 bool avx2_product_applies(Index rows, Index cols, Index depth) {
   // Eigen computes products with rows + cols + depth < 20 coefficient by coefficient, a row or a
   // column vector as a matrix-vector product, and splits depths far above kMaxDepth.
-  return cpu_has_avx2() && avx2_allowed.load(std::memory_order_relaxed) && rows >= 2 && cols >= 2 && depth >= 1 &&
-         depth <= kMaxDepth && rows + cols + depth >= 20;
+  return avx2_in_use() && rows >= 2 && cols >= 2 && depth >= 1 && depth <= kMaxDepth && rows + cols + depth >= 20;
 }
 
 void matrix_product(const MatrixView& A, const MatrixView& B, Eigen::Ref<Mat> C, ProductKernel kernel) {
