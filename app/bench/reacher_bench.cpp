@@ -5,7 +5,9 @@
 #include <box2d/box2d.h>
 
 #include <cstdio>
+#include <map>
 #include <ostream>
+#include <stdexcept>
 #include <vector>
 
 #include "app/bench/bench.hpp"
@@ -16,6 +18,7 @@
 #include "engine/core/thread_pool.hpp"
 #include "engine/learning/experiment.hpp"
 #include "engine/learning/learner.hpp"
+#include "engine/tasks/reacher/link_sweep.hpp"
 #include "engine/tasks/reacher/reacher_task.hpp"
 
 namespace es::app::bench {
@@ -60,6 +63,51 @@ UpdateSettings settings(double beta) {
   s.beta = beta;
   s.beta_unit = ReacherOptions{}.beta_unit;  // the default task's, as the Learner sets it
   return s;
+}
+
+// `empowered run --task reacher --iterations 75 --samples 50 --trials 1 --threads 1`.
+ExperimentConfig run_config(const std::string& algo) {
+  ExperimentConfig config;
+  config.task = "reacher";
+  config.algorithm = algo;
+  config.iterations = kRunIterations;
+  config.samples = 50;
+  config.trials = 1;
+  config.seed = 1;
+  config.threads = 1;
+  config.update = settings(kBeta);
+  return config;
+}
+
+// The Box2D work of a run's own rollouts: iteration by iteration, the link poses of its 50
+// samples computed from their joint trajectories (not timed, and few enough to stay in cache as
+// a rollout's own do), then swept through a world as the rollout sweeps them (sweep_links, the
+// rollout's own code). This is the "bare physics for the same rollouts": the synthetic
+// floor above moves its links by a millimetre a step, which Box2D's fat bounding boxes absorb,
+// while the reacher's links swing through their joints.
+double own_rollouts_physics(const ReacherTask& task, const std::string& algo) {
+  ExperimentHooks keep_all;
+  keep_all.keep_last = kRunIterations;
+  const ExperimentResult run = run_experiment(run_config(algo), keep_all);
+  const std::vector<RecordedIteration>& recorded = run.trials.at(0).recorded;
+  if (recorded.size() != static_cast<std::size_t>(kRunIterations)) {
+    throw std::logic_error("bench: the run kept " + std::to_string(recorded.size()) + " iterations, not 75");
+  }
+  const ReacherOptions& ro = task.reacher_options();
+  double total = 0.0;
+  std::vector<LinkPoses> poses;
+  for (const RecordedIteration& r : recorded) {
+    poses.clear();
+    for (Eigen::Index i = 0; i < r.theta.rows(); ++i) {
+      poses.push_back(link_poses(task.joint_trajectory(r.theta.row(i).transpose()).position, ro.link_length));
+    }
+    total += cpu_seconds_per_call(
+        [&] {
+          for (const LinkPoses& p : poses) sweep_links(p, ro.link_length, ro.dt, ro.obstacles, nullptr);
+        },
+        0.0, 3);
+  }
+  return total;
 }
 
 }  // namespace
@@ -163,6 +211,16 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
     }
   }
 
+  // Per algorithm, the Box2D work of its run's own rollouts (the first 75 iterations; the
+  // iteration timings below step through about as many).
+  std::map<std::string, double> own_physics;
+  for (const std::string algo : {"reps", "empowered"}) {
+    own_physics[algo] = own_rollouts_physics(*task, algo);
+    line(out, "Box2D work of the " + algo + " run's own 75 x 50 rollouts", own_physics[algo],
+         ratio_text("to the bare floor's:", own_physics[algo] / (kRunIterations * bare50)));
+    f.add("reacher.run_ms.own_rollouts_physics." + algo, own_physics[algo] * 1e3);
+  }
+
   std::vector<int> thread_counts{1};
   if (o.threads > 1) thread_counts.push_back(o.threads);
   for (int threads : thread_counts) {
@@ -177,36 +235,32 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
       if (algo == "reps") iteration_reps = iteration;
       std::string extra = ratio_text("ratio to 50 bare Box2D rollouts (1 thread):", iteration / bare50);
       if (algo == "empowered") extra += ratio_text(", to REPS:", iteration / iteration_reps);
+      const double own = own_physics[algo] / kRunIterations;  // per iteration
+      if (threads == 1) extra += ratio_text(", to its own rollouts' Box2D work:", iteration / own);
       line(out, "iteration " + algo + " on " + std::to_string(threads) + " thread(s)", iteration, extra);
       f.add("reacher.iteration_ms." + algo + "_" + threads_name(threads), iteration * 1e3);
       f.add("reacher.iteration_ratio." + algo + "_" + threads_name(threads), iteration / bare50);
       if (algo == "empowered") {
         f.add("reacher.iteration_ratio.empowered_to_reps_" + threads_name(threads), iteration / iteration_reps);
       }
+      if (threads == 1) f.add("reacher.iteration_ratio_own_physics." + algo + "_1thread", iteration / own);
     }
   }
 
-  // Whole runs as `empowered run --task reacher --iterations 75 --samples 50 --trials 1
-  // --threads 1` does them (every iteration's metrics included), against the bare physics of
-  // the same 75 x 50 rollouts.
+  // Whole runs as `empowered run` does them (run_config; every iteration's metrics included),
+  // against the synthetic floor's 75 x 50 rollouts and against the Box2D work of their own.
   const double bare_run = kRunIterations * bare50;
   line(out, "bare physics of a run's 75 x 50 rollouts", bare_run);
   f.add("reacher.run_ms.bare_physics", bare_run * 1e3);
   for (const std::string algo : {"reps", "empowered"}) {
-    ExperimentConfig config;
-    config.task = "reacher";
-    config.algorithm = algo;
-    config.iterations = kRunIterations;
-    config.samples = 50;
-    config.trials = 1;
-    config.seed = 1;
-    config.threads = 1;
-    config.update = settings(kBeta);
+    const ExperimentConfig config = run_config(algo);
     const double run = cpu_seconds_per_call([&] { run_experiment(config, ExperimentHooks{}); }, 0.0, 2);
     line(out, "run of 75 iterations, " + algo + ", 1 thread", run,
-         ratio_text("ratio to its bare physics", run / bare_run));
+         ratio_text("ratio to its bare physics", run / bare_run) +
+             ratio_text(", to its own rollouts' Box2D work:", run / own_physics[algo]));
     f.add("reacher.run_ms." + algo, run * 1e3);
     f.add("reacher.run_ratio." + algo, run / bare_run);
+    f.add("reacher.run_ratio_own_physics." + algo, run / own_physics[algo]);
   }
 }
 

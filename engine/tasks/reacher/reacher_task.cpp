@@ -1,7 +1,5 @@
 #include "engine/tasks/reacher/reacher_task.hpp"
 
-#include <box2d/box2d.h>
-
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -9,6 +7,7 @@
 #include "engine/core/json_options.hpp"
 #include "engine/core/limits.hpp"
 #include "engine/tasks/planar_arm.hpp"
+#include "engine/tasks/reacher/link_sweep.hpp"
 
 namespace es {
 namespace {
@@ -53,21 +52,6 @@ nlohmann::json obstacle_to_json(const ReacherObstacle& o) {
           {"half_extents", {o.half_extents.x(), o.half_extents.y()}},
           {"angle", o.angle}};
 }
-
-namespace {
-
-// Counts the steps at which some link overlaps an obstacle. Links are kinematic and obstacles
-// are dynamic sensors: Box2D only pairs bodies of which one is dynamic, and a sensor reports the
-// overlap without pushing anything.
-int touching_contacts(b2World& world) {
-  int n = 0;
-  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
-    if (c->IsTouching()) ++n;
-  }
-  return n;
-}
-
-}  // namespace
 
 // Every option has a range in which Box2D gets a valid world (float coordinates, positive sizes)
 // and the reward stays finite: link_length 1e308 or dt 1e-320 are rejected here instead of
@@ -219,7 +203,7 @@ std::vector<Eigen::Vector2d> ReacherTask::forward_kinematics(const Vec& q) const
 }
 
 Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep_trace) const {
-  const int J = options_.links, T = options_.steps;
+  const int T = options_.steps;
   const double dt = options_.dt, L = options_.link_length;
   Rollout out;
   if (theta.size() != parameter_dim() || !theta.allFinite()) {
@@ -240,98 +224,14 @@ Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep
     return out;
   }
 
-  // Link poses (centre, absolute angle) at every step, from the joint trajectory, computed once.
-  const int S = static_cast<int>(traj.position.rows());
-  Mat abs_angle(S, J), cx(S, J), cy(S, J);
-  for (int k = 0; k < S; ++k) {
-    double a = 0.0, bx = 0.0, by = 0.0;
-    for (int j = 0; j < J; ++j) {
-      a += traj.position(k, j);
-      const double c = std::cos(a), s = std::sin(a);
-      abs_angle(k, j) = a;
-      cx(k, j) = bx + 0.5 * L * c;
-      cy(k, j) = by + 0.5 * L * s;
-      bx += L * c;
-      by += L * s;
-    }
-  }
-  auto link_pose = [&](int k, int link, b2Vec2& centre, float& angle) {
-    centre.Set(static_cast<float>(cx(k, link)), static_cast<float>(cy(k, link)));
-    angle = static_cast<float>(abs_angle(k, link));
-  };
-
-  b2World world(b2Vec2(0.0f, 0.0f));
-  std::vector<b2Body*> links(J);
-  for (int j = 0; j < J; ++j) {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    link_pose(0, j, def.position, def.angle);
-    links[j] = world.CreateBody(&def);
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(0.5 * L), 0.03f);
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.isSensor = true;
-    links[j]->CreateFixture(&fd);
-  }
-  for (const auto& o : options_.obstacles) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position.Set(static_cast<float>(o.center.x()), static_cast<float>(o.center.y()));
-    def.angle = static_cast<float>(o.angle);
-    b2Body* body = world.CreateBody(&def);
-    b2FixtureDef fd;
-    b2CircleShape circle;
-    b2PolygonShape box;
-    if (o.shape == ReacherObstacle::Shape::kCircle) {
-      circle.m_radius = static_cast<float>(o.radius);
-      fd.shape = &circle;
-    } else {
-      box.SetAsBox(static_cast<float>(o.half_extents.x()), static_cast<float>(o.half_extents.y()));
-      fd.shape = &box;
-    }
-    fd.isSensor = true;
-    body->CreateFixture(&fd);
-  }
-
   ReacherTrace trace;
-  auto record = [&] {
-    std::vector<Eigen::Vector2d> pts;
-    const b2Vec2 base = links[0]->GetWorldPoint(b2Vec2(static_cast<float>(-0.5 * L), 0.0f));
-    pts.emplace_back(base.x, base.y);
-    for (int j = 0; j < J; ++j) {
-      const b2Vec2 e = links[j]->GetWorldPoint(b2Vec2(static_cast<float>(0.5 * L), 0.0f));
-      pts.emplace_back(e.x, e.y);
-    }
-    return pts;
-  };
-  if (keep_trace) trace.joints.push_back(record());
-
-  int contact_steps = 0;
+  const LinkSweep sweep =
+      sweep_links(link_poses(traj.position, L), L, dt, options_.obstacles, keep_trace ? &trace : nullptr);
+  const int contact_steps = sweep.contact_steps;
   double action = 0.0;
-  for (int k = 0; k < T; ++k) {
-    for (int j = 0; j < J; ++j) {
-      b2Vec2 c0, c1;
-      float a0, a1;
-      link_pose(k, j, c0, a0);
-      link_pose(k + 1, j, c1, a1);
-      // Re-anchor on the exact pose, then let Box2D integrate the velocity that reaches the
-      // next pose in one step: tracking is exact and float drift cannot build up.
-      links[j]->SetTransform(c0, a0);
-      links[j]->SetLinearVelocity(
-          b2Vec2((c1.x - c0.x) / static_cast<float>(dt), (c1.y - c0.y) / static_cast<float>(dt)));
-      links[j]->SetAngularVelocity((a1 - a0) / static_cast<float>(dt));
-    }
-    world.Step(static_cast<float>(dt), 1, 1);
-    if (touching_contacts(world) > 0) {
-      ++contact_steps;
-      if (keep_trace) trace.contact_steps.push_back(k + 1);
-    }
-    action += traj.acceleration.row(k).squaredNorm() * dt;
-    if (keep_trace) trace.joints.push_back(record());
-  }
+  for (int k = 0; k < T; ++k) action += traj.acceleration.row(k).squaredNorm() * dt;
 
-  const std::vector<Eigen::Vector2d> final_pts = record();
+  const std::vector<Eigen::Vector2d>& final_pts = sweep.final_points;
   const Eigen::Vector2d ee = final_pts.back();
   const Eigen::Vector2d mj = final_pts[options_.outcome_joint];
   const double d2 = (ee - options_.target).squaredNorm();
