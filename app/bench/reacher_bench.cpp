@@ -1,5 +1,6 @@
-// Reacher timings against the physics floor: 50 bare Box2D rollouts of the same length (the
-// same kinematic links stepped 100 times in a fresh world, no DMP, no reward, no outcomes).
+// Reacher timings against two physics floors: 50 bare Box2D rollouts of the same length (the
+// same kinematic links stepped 100 times in a fresh world, no DMP, no reward, no outcomes), and
+// the Box2D work of each algorithm's own rollouts (own_rollouts_physics).
 // One-thread figures are CPU time, so that they hold on a machine others are loading; the
 // figures on several threads are wall time.
 #include <box2d/box2d.h>
@@ -211,8 +212,8 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
     }
   }
 
-  // Per algorithm, the Box2D work of its run's own rollouts (the first 75 iterations; the
-  // iteration timings below step through about as many).
+  // Per algorithm, the Box2D work of its run's own rollouts: the first 75 iterations, of which
+  // the iteration timings below step through the first 40 to 80 (--min-seconds 0.5 to 1).
   std::map<std::string, double> own_physics;
   for (const std::string algo : {"reps", "empowered"}) {
     own_physics[algo] = own_rollouts_physics(*task, algo);
