@@ -92,7 +92,8 @@ double own_rollouts_physics(const ReacherTask& task, const std::string& algo) {
   const ExperimentResult run = run_experiment(run_config(algo), keep_all);
   const std::vector<RecordedIteration>& recorded = run.trials.at(0).recorded;
   if (recorded.size() != static_cast<std::size_t>(kRunIterations)) {
-    throw std::logic_error("bench: the run kept " + std::to_string(recorded.size()) + " iterations, not 75");
+    throw std::logic_error("bench: the run kept " + std::to_string(recorded.size()) + " iterations, not " +
+                           std::to_string(kRunIterations));
   }
   const ReacherOptions& ro = task.reacher_options();
   double total = 0.0;
@@ -216,10 +217,10 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
   // the iteration timings below step through the first 40 to 80 (--min-seconds 0.5 to 1).
   std::map<std::string, double> own_physics;
   for (const std::string algo : {"reps", "empowered"}) {
-    own_physics[algo] = own_rollouts_physics(*task, algo);
-    line(out, "Box2D work of the " + algo + " run's own 75 x 50 rollouts", own_physics[algo],
-         ratio_text("to the bare floor's:", own_physics[algo] / (kRunIterations * bare50)));
-    f.add("reacher.run_ms.own_rollouts_physics." + algo, own_physics[algo] * 1e3);
+    const double own = own_physics[algo] = own_rollouts_physics(*task, algo);
+    line(out, "Box2D work of the " + algo + " run's own 75 x 50 rollouts", own,
+         ratio_text("to the bare floor's:", own / (kRunIterations * bare50)));
+    f.add("reacher.run_ms.own_rollouts_physics." + algo, own * 1e3);
   }
 
   std::vector<int> thread_counts{1};
@@ -236,7 +237,7 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
       if (algo == "reps") iteration_reps = iteration;
       std::string extra = ratio_text("ratio to 50 bare Box2D rollouts (1 thread):", iteration / bare50);
       if (algo == "empowered") extra += ratio_text(", to REPS:", iteration / iteration_reps);
-      const double own = own_physics[algo] / kRunIterations;  // per iteration
+      const double own = own_physics.at(algo) / kRunIterations;  // per iteration
       if (threads == 1) extra += ratio_text(", to its own rollouts' Box2D work:", iteration / own);
       line(out, "iteration " + algo + " on " + std::to_string(threads) + " thread(s)", iteration, extra);
       f.add("reacher.iteration_ms." + algo + "_" + threads_name(threads), iteration * 1e3);
@@ -258,10 +259,10 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
     const double run = cpu_seconds_per_call([&] { run_experiment(config, ExperimentHooks{}); }, 0.0, 2);
     line(out, "run of 75 iterations, " + algo + ", 1 thread", run,
          ratio_text("ratio to its bare physics", run / bare_run) +
-             ratio_text(", to its own rollouts' Box2D work:", run / own_physics[algo]));
+             ratio_text(", to its own rollouts' Box2D work:", run / own_physics.at(algo)));
     f.add("reacher.run_ms." + algo, run * 1e3);
     f.add("reacher.run_ratio." + algo, run / bare_run);
-    f.add("reacher.run_ratio_own_physics." + algo, run / own_physics[algo]);
+    f.add("reacher.run_ratio_own_physics." + algo, run / own_physics.at(algo));
   }
 }
 
