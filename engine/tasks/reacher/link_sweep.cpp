@@ -7,35 +7,100 @@
 namespace es {
 namespace {
 
-// Counts the contacts touching after a step. Links are kinematic and obstacles are dynamic
-// sensors: Box2D only pairs bodies of which one is dynamic, and a sensor reports the overlap
-// without pushing anything.
-int touching_contacts(b2World& world) {
-  int n = 0;
-  for (b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {
-    if (c->IsTouching()) ++n;
-  }
-  return n;
+// Box2D's transform of a body placed at (cx, cy) turned by angle, as b2World::CreateBody and
+// b2Body::SetTransform set it.
+b2Transform body_transform(double cx, double cy, double angle) {
+  b2Transform xf;
+  xf.Set(b2Vec2(static_cast<float>(cx), static_cast<float>(cy)), static_cast<float>(angle));
+  return xf;
 }
 
-void add_obstacle(b2World& world, const ReacherObstacle& o) {
-  b2BodyDef def;
-  def.type = b2_dynamicBody;
-  def.position.Set(static_cast<float>(o.center.x()), static_cast<float>(o.center.y()));
-  def.angle = static_cast<float>(o.angle);
-  b2Body* body = world.CreateBody(&def);
-  b2FixtureDef fd;
+// The links as Box2D bodies, kinematic and without fixtures: what they are for here is where
+// Box2D's integrator puts them after a step, and a fixture changes nothing of that.
+class LinkBodies {
+ public:
+  LinkBodies(const LinkPoses& poses, int k, double link_length)
+      : world_(b2Vec2(0.0f, 0.0f)), half_length_(static_cast<float>(0.5 * link_length)) {
+    for (int j = 0; j < poses.links(); ++j) {
+      b2BodyDef def;
+      def.type = b2_kinematicBody;
+      def.position.Set(static_cast<float>(poses.cx(k, j)), static_cast<float>(poses.cy(k, j)));
+      def.angle = static_cast<float>(poses.angle(k, j));
+      links_.push_back(world_.CreateBody(&def));
+    }
+  }
+
+  // Re-anchors every link on its exact pose k, then lets Box2D integrate the velocity that
+  // reaches pose k + 1 in one step of dt: tracking is exact and float drift cannot build up.
+  void step(const LinkPoses& poses, int k, double dt) {
+    const float h = static_cast<float>(dt);
+    for (int j = 0; j < poses.links(); ++j) {
+      const b2Transform x0 = body_transform(poses.cx(k, j), poses.cy(k, j), poses.angle(k, j));
+      const b2Vec2 c1(static_cast<float>(poses.cx(k + 1, j)), static_cast<float>(poses.cy(k + 1, j)));
+      const float a0 = static_cast<float>(poses.angle(k, j)), a1 = static_cast<float>(poses.angle(k + 1, j));
+      links_[j]->SetTransform(x0.p, a0);
+      links_[j]->SetLinearVelocity(b2Vec2((c1.x - x0.p.x) / h, (c1.y - x0.p.y) / h));
+      links_[j]->SetAngularVelocity((a1 - a0) / h);
+    }
+    world_.Step(h, 1, 1);
+  }
+
+  // The base and the end of each link.
+  std::vector<Eigen::Vector2d> points() const {
+    std::vector<Eigen::Vector2d> pts;
+    const b2Vec2 base = links_[0]->GetWorldPoint(b2Vec2(-half_length_, 0.0f));
+    pts.emplace_back(base.x, base.y);
+    for (const b2Body* link : links_) {
+      const b2Vec2 e = link->GetWorldPoint(b2Vec2(half_length_, 0.0f));
+      pts.emplace_back(e.x, e.y);
+    }
+    return pts;
+  }
+
+ private:
+  b2World world_;
+  float half_length_;
+  std::vector<b2Body*> links_;
+};
+
+// An obstacle as Box2D's collision module sees it: its shape, its transform, its bounding box.
+struct ObstacleShape {
   b2CircleShape circle;
   b2PolygonShape box;
-  if (o.shape == ReacherObstacle::Shape::kCircle) {
-    circle.m_radius = static_cast<float>(o.radius);
-    fd.shape = &circle;
-  } else {
-    box.SetAsBox(static_cast<float>(o.half_extents.x()), static_cast<float>(o.half_extents.y()));
-    fd.shape = &box;
+  bool is_circle = true;
+  b2Transform xf;
+  b2AABB aabb;
+
+  explicit ObstacleShape(const ReacherObstacle& o) : xf(body_transform(o.center.x(), o.center.y(), o.angle)) {
+    is_circle = o.shape == ReacherObstacle::Shape::kCircle;
+    if (is_circle) {
+      circle.m_radius = static_cast<float>(o.radius);
+    } else {
+      box.SetAsBox(static_cast<float>(o.half_extents.x()), static_cast<float>(o.half_extents.y()));
+    }
+    shape().ComputeAABB(&aabb, xf, 0);
   }
-  fd.isSensor = true;
-  body->CreateFixture(&fd);
+  const b2Shape& shape() const { return is_circle ? static_cast<const b2Shape&>(circle) : box; }
+};
+
+// Whether some link overlaps some obstacle at pose k. The test is the one a world's sensor
+// contact makes (b2TestOverlap, the link as shape A as the world orders the pair); the world's
+// broad phase is replaced by a box test with the margin of its fat boxes, which no pair that
+// overlaps can fail.
+bool any_link_overlaps(const LinkPoses& poses, int k, const b2PolygonShape& link,
+                       const std::vector<ObstacleShape>& obstacles) {
+  for (int j = 0; j < poses.links(); ++j) {
+    const b2Transform xf = body_transform(poses.cx(k, j), poses.cy(k, j), poses.angle(k, j));
+    b2AABB box;
+    link.ComputeAABB(&box, xf, 0);
+    const b2Vec2 margin(b2_aabbExtension, b2_aabbExtension);
+    box.lowerBound -= margin;
+    box.upperBound += margin;
+    for (const ObstacleShape& o : obstacles) {
+      if (b2TestOverlap(box, o.aabb) && b2TestOverlap(&link, 0, &o.shape(), 0, xf, o.xf)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -61,63 +126,38 @@ LinkPoses link_poses(const Mat& joint_position, double link_length) {
 
 LinkSweep sweep_links(const LinkPoses& poses, double link_length, double dt,
                       const std::vector<ReacherObstacle>& obstacles, ReacherTrace* trace) {
-  const int J = poses.links(), T = poses.steps();
-  const double L = link_length;
-  auto link_pose = [&](int k, int link, b2Vec2& centre, float& angle) {
-    centre.Set(static_cast<float>(poses.cx(k, link)), static_cast<float>(poses.cy(k, link)));
-    angle = static_cast<float>(poses.angle(k, link));
-  };
-
-  b2World world(b2Vec2(0.0f, 0.0f));
-  std::vector<b2Body*> links(J);
-  for (int j = 0; j < J; ++j) {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    link_pose(0, j, def.position, def.angle);
-    links[j] = world.CreateBody(&def);
-    b2PolygonShape box;
-    box.SetAsBox(static_cast<float>(0.5 * L), 0.03f);
-    b2FixtureDef fd;
-    fd.shape = &box;
-    fd.isSensor = true;
-    links[j]->CreateFixture(&fd);
-  }
-  for (const auto& o : obstacles) add_obstacle(world, o);
-
-  auto points = [&] {
-    std::vector<Eigen::Vector2d> pts;
-    const b2Vec2 base = links[0]->GetWorldPoint(b2Vec2(static_cast<float>(-0.5 * L), 0.0f));
-    pts.emplace_back(base.x, base.y);
-    for (int j = 0; j < J; ++j) {
-      const b2Vec2 e = links[j]->GetWorldPoint(b2Vec2(static_cast<float>(0.5 * L), 0.0f));
-      pts.emplace_back(e.x, e.y);
-    }
-    return pts;
-  };
-  if (trace) trace->joints.push_back(points());
-
+  const int T = poses.steps();
   LinkSweep out;
-  for (int k = 0; k < T; ++k) {
-    for (int j = 0; j < J; ++j) {
-      b2Vec2 c0, c1;
-      float a0, a1;
-      link_pose(k, j, c0, a0);
-      link_pose(k + 1, j, c1, a1);
-      // Re-anchor on the exact pose, then let Box2D integrate the velocity that reaches the
-      // next pose in one step: tracking is exact and float drift cannot build up.
-      links[j]->SetTransform(c0, a0);
-      links[j]->SetLinearVelocity(
-          b2Vec2((c1.x - c0.x) / static_cast<float>(dt), (c1.y - c0.y) / static_cast<float>(dt)));
-      links[j]->SetAngularVelocity((a1 - a0) / static_cast<float>(dt));
-    }
-    world.Step(static_cast<float>(dt), 1, 1);
-    if (touching_contacts(world) > 0) {
+
+  if (!obstacles.empty()) {
+    b2PolygonShape link;
+    link.SetAsBox(static_cast<float>(0.5 * link_length), 0.03f);
+    std::vector<ObstacleShape> shapes;
+    for (const ReacherObstacle& o : obstacles) shapes.emplace_back(o);
+    // A world's contacts are brought up to date at the start of its step, on the poses the links
+    // were re-anchored on: the step from pose k counts what overlaps at pose k.
+    for (int k = 0; k < T; ++k) {
+      if (!any_link_overlaps(poses, k, link, shapes)) continue;
       ++out.contact_steps;
       if (trace) trace->contact_steps.push_back(k + 1);
     }
-    if (trace) trace->joints.push_back(points());
   }
-  out.final_points = points();
+
+  // Every step re-anchors the links on their exact pose, so where Box2D has them after a step
+  // depends on that step alone: the last one gives the final points, and a trace needs them all.
+  if (trace) {
+    LinkBodies bodies(poses, 0, link_length);
+    trace->joints.push_back(bodies.points());
+    for (int k = 0; k < T; ++k) {
+      bodies.step(poses, k, dt);
+      trace->joints.push_back(bodies.points());
+    }
+    out.final_points = trace->joints.back();
+  } else {
+    LinkBodies bodies(poses, T > 0 ? T - 1 : 0, link_length);
+    if (T > 0) bodies.step(poses, T - 1, dt);
+    out.final_points = bodies.points();
+  }
   return out;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
-// The reacher's Box2D part: its links, kinematic bodies, swept through the poses that forward
-// kinematics gives for a joint trajectory, and its obstacles, dynamic sensors that report the
-// steps at which a link overlaps them. Kept apart from the rollout (the movement primitive, the
-// reward, the outcomes) so that `bench` can time the physics of the very rollouts a run makes.
+// The reacher's Box2D part: its links, swept through the poses that forward kinematics gives for
+// a joint trajectory, and its obstacles, of which it counts the steps at which a link overlaps
+// one. Kept apart from the rollout (the movement primitive, the reward, the outcomes) so that
+// `bench` can time the Box2D work of the very rollouts a run makes.
 #include <vector>
 
 #include "engine/core/types.hpp"
@@ -27,9 +27,15 @@ struct LinkSweep {
   std::vector<Eigen::Vector2d> final_points;
 };
 
-// Steps a fresh Box2D world `poses.steps()` times of `dt`, every link re-anchored on its exact
-// pose before each step and given the velocity that reaches the next one. With `trace`, appends
-// the points of every step (the start included) and the steps with a contact.
+// The links are re-anchored on their exact pose before every step of `dt` and given the velocity
+// that reaches the next one; a step's contacts are those of that pose (as a Box2D world brings its
+// contacts up to date at the start of a step), tested by Box2D's collision module (b2TestOverlap,
+// what a world's sensor contact calls), link against obstacle only. Because every step starts
+// from an exact pose, the final points are those of a Box2D world stepped from the last pose
+// alone, bit for bit those of one stepped through all of them (a test keeps that world as the
+// reference); a trace steps through every pose. With `trace`, appends the points of every step
+// (the start included) and the steps with a contact. Without obstacles and without a trace, only
+// the last two poses are read: callers may pass just those.
 LinkSweep sweep_links(const LinkPoses& poses, double link_length, double dt,
                       const std::vector<ReacherObstacle>& obstacles, ReacherTrace* trace);
 

@@ -224,9 +224,13 @@ Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep
     return out;
   }
 
+  // Without obstacles to touch and without a trace, only the last step decides where the links
+  // end (sweep_links re-anchors them on their exact pose each step), so only its two poses are
+  // computed: the same numbers, without the sines and cosines of the other 99.
+  const bool every_pose = keep_trace || !options_.obstacles.empty();
   ReacherTrace trace;
-  const LinkSweep sweep =
-      sweep_links(link_poses(traj.position, L), L, dt, options_.obstacles, keep_trace ? &trace : nullptr);
+  const LinkSweep sweep = sweep_links(link_poses(every_pose ? traj.position : Mat(traj.position.bottomRows(2)), L), L,
+                                      dt, options_.obstacles, keep_trace ? &trace : nullptr);
   const int contact_steps = sweep.contact_steps;
   double action = 0.0;
   for (int k = 0; k < T; ++k) action += traj.acceleration.row(k).squaredNorm() * dt;
