@@ -18,7 +18,7 @@ expect_rejected() {
 }
 # A preset with the test preset's base and these axes.
 preset_with_axes() {
-  printf '{"base": {"task": "reacher", "iterations": 30, "samples": 16, "trials": 1, "seed": 3}, "axes": %s}\n' "$1" \
+  printf '{"base": {"task": "reacher", "iterations": 60, "samples": 16, "trials": 1, "seed": 3}, "axes": %s}\n' "$1" \
     >"$T/p.json"
 }
 
@@ -59,10 +59,10 @@ rc=0
 grep -q '8 points: 0 done, 0 running, 8 missing' "$T/out" || fail "status: $(cat "$T/out")"
 
 # SIGTERM (what scancel sends) half way through point 2, an Empowered point: no lock, no point.
-# The same plan with 10x the iterations (2-3 s a point): the test's 30 iterations last 0.3 s, and
+# The same plan with 5x the iterations (2-3 s a point): the test's 60 iterations last 0.5 s, and
 # a loaded machine could finish one between seeing its lock and sending the signal.
 L="$T/long"
-sed 's/"iterations": 30,/"iterations": 300,/' "$T/grown.json" >"$T/long.json"
+sed 's/"iterations": 60,/"iterations": 300,/' "$T/grown.json" >"$T/long.json"
 grep -q '"iterations": 300,' "$T/long.json" || fail "no iterations to lengthen in $T/grown.json"
 "$EMP" sweep plan --preset "$T/long.json" --out "$L" >/dev/null
 "$EMP" sweep run "$L" --shard 2/8 --threads 1 2>"$T/run.log" &

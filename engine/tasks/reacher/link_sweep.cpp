@@ -108,9 +108,11 @@ bool any_link_overlaps(const LinkPoses& poses, int k, const b2PolygonShape& link
 LinkPoses link_poses(const Mat& joint_position, double link_length) {
   const double L = link_length;
   const Eigen::Index S = joint_position.rows(), J = joint_position.cols();
-  LinkPoses p{Mat(S, J), Mat(S, J), Mat(S, J)};
+  LinkPoses p{.angle = Mat(S, J), .cx = Mat(S, J), .cy = Mat(S, J), .px = Mat(S, J + 1), .py = Mat(S, J + 1)};
   for (Eigen::Index k = 0; k < S; ++k) {
     double a = 0.0, bx = 0.0, by = 0.0;
+    p.px(k, 0) = bx;
+    p.py(k, 0) = by;
     for (Eigen::Index j = 0; j < J; ++j) {
       a += joint_position(k, j);
       const double c = std::cos(a), s = std::sin(a);
@@ -119,6 +121,8 @@ LinkPoses link_poses(const Mat& joint_position, double link_length) {
       p.cy(k, j) = by + 0.5 * L * s;
       bx += L * c;
       by += L * s;
+      p.px(k, j + 1) = bx;
+      p.py(k, j + 1) = by;
     }
   }
   return p;
@@ -143,20 +147,18 @@ LinkSweep sweep_links(const LinkPoses& poses, double link_length, double dt,
     }
   }
 
-  // Every step re-anchors the links on their exact pose, so where Box2D has them after a step
-  // depends on that step alone: the last one gives the final points, and a trace needs them all.
+  // Every step re-anchors the links on their exact pose, so where Box2D has them after the last
+  // step depends on that step alone.
+  LinkBodies bodies(poses, T > 0 ? T - 1 : 0, link_length);
+  if (T > 0) bodies.step(poses, T - 1, dt);
+  out.final_points = bodies.points();
   if (trace) {
-    LinkBodies bodies(poses, 0, link_length);
-    trace->joints.push_back(bodies.points());
+    // The poses themselves, and at the end Box2D's final points: a replay ends on the outcomes.
     for (int k = 0; k < T; ++k) {
-      bodies.step(poses, k, dt);
-      trace->joints.push_back(bodies.points());
+      std::vector<Eigen::Vector2d>& pts = trace->joints.emplace_back();
+      for (int j = 0; j <= poses.links(); ++j) pts.emplace_back(poses.px(k, j), poses.py(k, j));
     }
-    out.final_points = trace->joints.back();
-  } else {
-    LinkBodies bodies(poses, T > 0 ? T - 1 : 0, link_length);
-    if (T > 0) bodies.step(poses, T - 1, dt);
-    out.final_points = bodies.points();
+    trace->joints.push_back(out.final_points);
   }
   return out;
 }

@@ -10,9 +10,11 @@
 
 namespace es {
 
-// Centre and absolute angle of every link at every step: (steps + 1) x links each.
+// Centre and absolute angle of every link at every step, (steps + 1) x links each, and the base
+// and the end of every link, (steps + 1) x (links + 1).
 struct LinkPoses {
   Mat angle, cx, cy;
+  Mat px, py;
   int steps() const { return static_cast<int>(angle.rows()) - 1; }
   int links() const { return static_cast<int>(angle.cols()); }
 };
@@ -33,9 +35,10 @@ struct LinkSweep {
 // what a world's sensor contact calls), link against obstacle only. Because every step starts
 // from an exact pose, the final points are those of a Box2D world stepped from the last pose
 // alone, bit for bit those of one stepped through all of them (a test keeps that world as the
-// reference); a trace steps through every pose. With `trace`, appends the points of every step
-// (the start included) and the steps with a contact. Without obstacles and without a trace, only
-// the last two poses are read: callers may pass just those.
+// reference). With `trace`, appends the points of every pose from the start (forward kinematics)
+// up to the final points, which end it, and the steps with a contact.
+// Without obstacles and without a trace, only the last two poses are read: callers may pass
+// just those.
 LinkSweep sweep_links(const LinkPoses& poses, double link_length, double dt,
                       const std::vector<ReacherObstacle>& obstacles, ReacherTrace* trace);
 

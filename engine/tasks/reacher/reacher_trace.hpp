@@ -16,7 +16,8 @@ struct ReacherObstacle {
 struct ReacherTrace {
   double dt = 0.01;
   // joints[k] holds the positions of the base and of each link's end at step k (links + 1
-  // points), as read back from the Box2D bodies.
+  // points), the forward kinematics of that step's pose; the last are the final points the
+  // outcomes are read from (Box2D's, within float rounding of the last pose's).
   std::vector<std::vector<Eigen::Vector2d>> joints;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();
   std::vector<ReacherObstacle> obstacles;

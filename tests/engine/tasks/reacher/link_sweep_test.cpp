@@ -155,14 +155,14 @@ TEST(LinkSweep, CountsTheStepsAtWhichALinkOverlapsAnObstacle) {
 
 // Reacher trajectories from the DMP (still, ordinary and wild parameters: a still arm lets Box2D put
 // its links to sleep, a wild one reaches Box2D's per-step translation and rotation limits) among
-// up to three circles and boxes kept apart: contacts, trace and final points are the reference
-// world's to the bit, and so are the final points from the last two poses alone.
+// up to three circles and boxes kept apart: contacts and final points are the reference world's to
+// the bit, and so are the final points from the last two poses alone.
 TEST(LinkSweep, MatchesAWorldSteppedThroughEveryPoseBitForBit) {
   const ReacherTask task(ReacherOptions{});
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  int rollouts_with_contacts = 0;
+  int rollouts_with_contacts = 0, capped_steps = 0;
   for (int i = 0; i < 300; ++i) {
     const double scale = i % 3 == 0 ? 0.0 : i % 3 == 1 ? 30.0 : 600.0;
     Vec theta = task.initial_policy().mean();
@@ -191,14 +191,31 @@ TEST(LinkSweep, MatchesAWorldSteppedThroughEveryPoseBitForBit) {
     ASSERT_TRUE(same_bits(plain.final_points, world_traced.final_points)) << "trajectory " << i;
     ASSERT_TRUE(same_bits(traced.final_points, world_traced.final_points)) << "trajectory " << i;
     ASSERT_EQ(trace.joints.size(), world_trace.joints.size());
+    ASSERT_TRUE(same_bits(trace.joints.back(), world_traced.final_points)) << "trajectory " << i;
+    // The trace draws the poses themselves. The world's points are them in float (angles of wild
+    // samples reach tens of radians, whose float steps are 1e-6 rad), except after a step in
+    // which some link moves more than Box2D lets a body move in one step (2 m, a quarter turn),
+    // where they stop short.
     for (std::size_t k = 0; k < trace.joints.size(); ++k) {
-      ASSERT_TRUE(same_bits(trace.joints[k], world_trace.joints[k])) << "trajectory " << i << ", step " << k;
+      ASSERT_EQ(trace.joints[k].size(), world_trace.joints[k].size());
+      bool capped = false;
+      for (int j = 0; k > 0 && j < poses.links(); ++j) {
+        const Eigen::Index now = static_cast<Eigen::Index>(k), before = now - 1;
+        const double moved = std::hypot(poses.cx(now, j) - poses.cx(before, j), poses.cy(now, j) - poses.cy(before, j));
+        const double turned = std::abs(poses.angle(now, j) - poses.angle(before, j));
+        capped = capped || moved > 0.99 * b2_maxTranslation || turned > 0.99 * b2_maxRotation;
+      }
+      capped_steps += capped;
+      for (std::size_t j = 0; !capped && j < trace.joints[k].size(); ++j) {
+        ASSERT_LT((trace.joints[k][j] - world_trace.joints[k][j]).norm(), 1e-4) << "trajectory " << i << ", step " << k;
+      }
     }
     const LinkSweep last_two = sweep_links(link_poses(Mat(q.bottomRows(2)), 1.0), 1.0, 0.01, {}, nullptr);
     ASSERT_TRUE(same_bits(last_two.final_points, world_traced.final_points)) << "trajectory " << i;
     rollouts_with_contacts += world_traced.contact_steps > 0;
   }
   EXPECT_GT(rollouts_with_contacts, 50);  // the comparison saw contacts, not only free sweeps
+  EXPECT_GT(capped_steps, 0);             // and steps at Box2D's limits
 }
 
 // Two obstacles that overlap each other, out of the chain's reach: no link touches anything. (A
