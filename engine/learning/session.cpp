@@ -41,7 +41,7 @@ std::thread background_thread(std::function<void()> body) {
 
 void LearningSession::start_threads() {
   pool_ = std::make_unique<ThreadPool>(static_cast<std::size_t>(config_.threads), background_thread);
-  publish(std::nullopt, {});
+  publish(nullptr, {});
   thread_ = background_thread([this] { run(); });
 }
 
@@ -493,7 +493,7 @@ LearningSession::LearningSession(const nlohmann::json& saved, bool start_paused,
     learner_->set_policy(*gaussian);
     learner_->set_rng_state(rng_state, iteration);
     learner_->restore_update_state(top.required("update_state"));
-    history_ = std::move(metrics);
+    history_ = MetricHistory(metrics);
     feedback_ = std::move(models);
   } catch (const nlohmann::json::exception& e) {
     throw InputError(context + " is broken: " + e.what());
@@ -501,7 +501,7 @@ LearningSession::LearningSession(const nlohmann::json& saved, bool start_paused,
   start_threads();
 }
 
-void LearningSession::publish(std::optional<IterationResult> last, std::vector<std::string> messages) {
+void LearningSession::publish(std::shared_ptr<const IterationResult> last, std::vector<std::string> messages) {
   auto s = std::make_shared<Snapshot>();
   s->config = config_;
   s->config.outcome = outcome_;
@@ -574,7 +574,7 @@ void LearningSession::run() {
     IterationResult it = learner_->step(config_.update, pool_.get(), /*keep_traces=*/true, shaping);
     history_.push_back(it.metrics);
     for (const auto& w : it.report.warnings) messages.push_back(w);
-    last_ = std::move(it);
+    last_ = std::make_shared<const IterationResult>(std::move(it));
     publish(last_, std::move(messages));
   }
 }

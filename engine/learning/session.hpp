@@ -6,6 +6,9 @@
 //   - a shared_ptr to the latest immutable `Snapshot`, replaced by the learner thread after each
 //     iteration and copied (the pointer only) by the UI, which then reads it without any lock.
 // Nothing else is shared: the Learner, the task and the thread pool belong to the learner thread.
+// A snapshot's last iteration and the full chunks of its metric history are immutable (pointers
+// to const) and also held by the learner thread's next snapshots, which is why publishing copies
+// neither the samples' traces nor the whole history.
 #include <chrono>
 #include <condition_variable>
 #include <future>
@@ -20,6 +23,7 @@
 #include "engine/feedback/feedback_model.hpp"
 #include "engine/learning/experiment_config.hpp"
 #include "engine/learning/learner.hpp"
+#include "engine/learning/metric_history.hpp"
 
 namespace es {
 
@@ -29,11 +33,13 @@ struct Snapshot {
   OutcomeSpace space;
   int iteration = 0;  // number of completed iterations
   bool paused = false;
-  Gaussian policy;                        // after the update
-  std::shared_ptr<const Task> task;       // the task the rollouts came from
-  std::optional<IterationResult> last;    // samples, rollouts (with traces), update report
-  std::vector<IterationMetrics> history;  // one entry per completed iteration
-  std::vector<std::string> messages;      // warnings of the last iteration and command errors
+  Gaussian policy;                   // after the update
+  std::shared_ptr<const Task> task;  // the task the rollouts came from
+  // Samples, rollouts (with traces), update report: shared with the learner thread's copy and
+  // the snapshots after it, never copied.
+  std::shared_ptr<const IterationResult> last;
+  MetricHistory history;              // one entry per completed iteration
+  std::vector<std::string> messages;  // warnings of the last iteration and command errors
   // Human feedback for the current outcome space (the log and its fitted utility) and the
   // weight alpha of its standardised utility in the rewards.
   std::shared_ptr<const FeedbackModel> feedback;
@@ -104,7 +110,7 @@ class LearningSession {
   // Learner-thread only.
   void apply(PendingCommands& c, std::vector<std::string>& messages);
   void rebuild_learner();
-  void publish(std::optional<IterationResult> last, std::vector<std::string> messages);
+  void publish(std::shared_ptr<const IterationResult> last, std::vector<std::string> messages);
   FeedbackModel& feedback_for_current_space();
   nlohmann::json to_json() const;
 
@@ -122,9 +128,9 @@ class LearningSession {
   std::shared_ptr<const Task> task_;
   std::unique_ptr<Learner> learner_;
   std::unique_ptr<ThreadPool> pool_;
-  std::vector<IterationMetrics> history_;
+  MetricHistory history_;
   std::map<std::string, FeedbackModel> feedback_;  // one log per outcome space
-  std::optional<IterationResult> last_;            // kept in snapshots published for commands
+  std::shared_ptr<const IterationResult> last_;    // kept in snapshots published for commands
   std::vector<std::string> unreported_;            // messages not yet in an iteration's snapshot
   double alpha_ = 0.0;
   std::thread thread_;

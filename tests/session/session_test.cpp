@@ -31,7 +31,7 @@ TEST(Session, RunsIterationsInTheBackgroundAndPublishesSnapshots) {
   LearningSession s(tiny());
   ASSERT_TRUE(s.wait_for_iteration(3, std::chrono::seconds(60)));
   const auto snap = s.snapshot();
-  ASSERT_TRUE(snap->last.has_value());
+  ASSERT_NE(snap->last, nullptr);
   EXPECT_EQ(snap->history.size(), static_cast<std::size_t>(snap->iteration));
   EXPECT_EQ(snap->last->rollouts.size(), 12u);
   EXPECT_NE(trace_as<ReacherTrace>(snap->last->rollouts[0]), nullptr);
@@ -112,7 +112,7 @@ TEST(Session, ConcurrentReadersAndWritersDoNotRace) {
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // paused: nothing more runs
   const auto snap = s.snapshot();
   ASSERT_EQ(snap->iteration, 1);
-  ASSERT_TRUE(snap->last.has_value());
+  ASSERT_NE(snap->last, nullptr);
   EXPECT_EQ(snap->config.seed, 9u);
   EXPECT_EQ(snap->history.size(), 1u);
   ExperimentConfig c = tiny();

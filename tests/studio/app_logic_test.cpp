@@ -78,7 +78,7 @@ Snapshot snapshot_with_samples(int n) {
     r.outcomes(i, 1) = (i % 3) * 0.2;
     r.rewards[i] = -i;
   }
-  s.last = r;
+  s.last = std::make_shared<const IterationResult>(std::move(r));
   return s;
 }
 

@@ -15,7 +15,7 @@ ExperimentResult experiment_result(const Snapshot& s) {
   r.config.samples = static_cast<int>(s.last->theta.rows());
   r.outcome = s.outcome;
   TrialResult t;
-  t.curve = s.history;
+  t.curve = s.history.to_vector();
   t.theta = s.last->theta;
   t.rewards = s.last->rewards;
   t.outcomes = s.last->outcomes;
