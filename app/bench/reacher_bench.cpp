@@ -1,6 +1,8 @@
 // Reacher timings against two physics floors: 50 bare Box2D rollouts of the same length (the
-// same kinematic links stepped 100 times in a fresh world, no DMP, no reward, no outcomes), and
-// the Box2D work of each algorithm's own rollouts (own_rollouts_physics).
+// same kinematic links stepped 100 times in a fresh world, no DMP, no reward, no outcomes: what
+// a rollout cost before it stopped stepping a world, the floor issue 12's aims were set against),
+// and the Box2D work of each algorithm's own rollouts (own_rollouts_physics: now the contact
+// tests and the one step that gives the final points).
 // One-thread figures are CPU time, so that they hold on a machine others are loading; the
 // figures on several threads are wall time.
 #include <box2d/box2d.h>
@@ -82,10 +84,10 @@ ExperimentConfig run_config(const std::string& algo) {
 
 // The Box2D work of a run's own rollouts: iteration by iteration, the link poses of its 50
 // samples computed from their joint trajectories (not timed, and few enough to stay in cache as
-// a rollout's own do), then swept through a world as the rollout sweeps them (sweep_links, the
-// rollout's own code). This is the issue's "bare physics for the same rollouts": the synthetic
-// floor above moves its links by a millimetre a step, which Box2D's fat bounding boxes absorb,
-// while the reacher's links swing through their joints.
+// a rollout's own do), then given to sweep_links, the rollout's own Box2D code. This is the
+// issue's "bare physics for the same rollouts". Without obstacles it is one Box2D step a rollout
+// (the final points), so the iteration's ratio to it says how little physics is left, not how
+// slow the learner is.
 double own_rollouts_physics(const ReacherTask& task, const std::string& algo) {
   ExperimentHooks keep_all;
   keep_all.keep_last = kRunIterations;
@@ -130,10 +132,28 @@ void reacher_section(std::ostream& out, const BenchOptions& o, BenchFigures& f) 
         for (int i = 0; i < 50; ++i) bare_box2d_rollout(5, 100);
       },
       o.min_seconds);
+  // The same samples with the trace a live session keeps for its replay, and among obstacles
+  // (two circles and a box where the initial samples sweep), whose contacts Box2D tests each step.
+  const double traced = cpu_seconds_per_call(
+      [&] { task->rollout(theta.row(static_cast<Eigen::Index>(next++ % 50)).transpose(), 0, true); }, o.min_seconds);
+  ReacherOptions among_obstacles;
+  among_obstacles.obstacles.resize(3);
+  among_obstacles.obstacles[0].center = Eigen::Vector2d(2.5, 0.8);
+  among_obstacles.obstacles[1].center = Eigen::Vector2d(3.5, -0.8);
+  among_obstacles.obstacles[1].shape = ReacherObstacle::Shape::kBox;
+  among_obstacles.obstacles[2].center = Eigen::Vector2d(1.0, 1.5);
+  const ReacherTask obstacle_task(among_obstacles);
+  const double obstacles = cpu_seconds_per_call(
+      [&] { obstacle_task.rollout(theta.row(static_cast<Eigen::Index>(next++ % 50)).transpose(), 0, false); },
+      o.min_seconds);
   line(out, "rollout (DMP + Box2D + reward + outcomes)", rollout, ratio_text("ratio to bare", rollout / bare));
+  line(out, "rollout with its trace (a live session's)", traced);
+  line(out, "rollout among 3 obstacles", obstacles);
   line(out, "bare Box2D rollout (the physics floor)", bare);
   line(out, "50 bare Box2D rollouts, 1 thread", bare50);
   f.add("reacher.rollout_ms", rollout * 1e3);
+  f.add("reacher.traced_rollout_ms", traced * 1e3);
+  f.add("reacher.obstacles3_rollout_ms", obstacles * 1e3);
   f.add("reacher.bare_rollout_ms", bare * 1e3);
   f.add("reacher.rollout_ratio", rollout / bare);
   f.add("reacher.bare_rollouts_50_ms", bare50 * 1e3);

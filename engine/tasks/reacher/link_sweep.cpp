@@ -154,8 +154,10 @@ LinkSweep sweep_links(const LinkPoses& poses, double link_length, double dt,
   out.final_points = bodies.points();
   if (trace) {
     // The poses themselves, and at the end Box2D's final points: a replay ends on the outcomes.
+    trace->joints.reserve(trace->joints.size() + static_cast<std::size_t>(T) + 1);
     for (int k = 0; k < T; ++k) {
       std::vector<Eigen::Vector2d>& pts = trace->joints.emplace_back();
+      pts.reserve(static_cast<std::size_t>(poses.links()) + 1);
       for (int j = 0; j <= poses.links(); ++j) pts.emplace_back(poses.px(k, j), poses.py(k, j));
     }
     trace->joints.push_back(out.final_points);
