@@ -214,8 +214,9 @@ Rollout ReacherTask::rollout(const Vec& theta, std::uint64_t /*seed*/, bool keep
     return out;
   }
   const JointTrajectory traj = joint_trajectory(theta);
-  // Parameters far out in the tails give joint angles no float holds (or NaN): Box2D would assert
-  // on the world's bounding boxes, so such a rollout fails here, with the penalty reward.
+  // Parameters far out in the tails give joint angles no float holds (or NaN): Box2D's float
+  // transforms and boxes would be meaningless (its checks assert), so such a rollout fails here,
+  // with the penalty reward.
   if (!traj.position.allFinite() || !traj.acceleration.allFinite() || traj.position.cwiseAbs().maxCoeff() > kMaxPose) {
     out.valid = false;
     out.warning = "reacher: the movement primitive's joint angles are beyond what the simulation can hold";
