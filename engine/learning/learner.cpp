@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "engine/core/error.hpp"
 #include "engine/metrics/metrics.hpp"
@@ -105,6 +106,22 @@ IterationMetrics measure_iteration(const Gaussian& policy, const Vec& rewards, c
   return m;
 }
 
+void add_traces(IterationResult& it, const Task& task, ThreadPool* pool) {
+  if (it.traced) return;
+  const auto N = static_cast<std::size_t>(it.theta.rows());
+  if (it.rollouts.size() != N) throw std::logic_error("add_traces: the iteration's rollouts and samples differ");
+  auto body = [&](std::size_t i) {
+    it.rollouts[i] =
+        task.rollout(it.theta.row(static_cast<Eigen::Index>(i)).transpose(), mix_seed(it.rollout_seed, i), true);
+  };
+  if (pool && pool->size() > 1) {
+    pool->parallel_for(N, body);
+  } else {
+    for (std::size_t i = 0; i < N; ++i) body(i);
+  }
+  it.traced = true;
+}
+
 IterationResult Learner::step(const UpdateSettings& settings, ThreadPool* pool, bool keep_traces,
                               const RewardShaping& shaping) {
   IterationResult res;
@@ -113,6 +130,8 @@ IterationResult Learner::step(const UpdateSettings& settings, ThreadPool* pool, 
   res.theta = policy_.sample(rng_, samples_);
   res.rollouts.resize(N);
   const std::uint64_t iter_seed = mix_seed(seed_, static_cast<std::uint64_t>(iteration_));
+  res.rollout_seed = iter_seed;
+  res.traced = keep_traces;
   auto body = [&](std::size_t i) {
     res.rollouts[i] =
         task_->rollout(res.theta.row(static_cast<Eigen::Index>(i)).transpose(), mix_seed(iter_seed, i), keep_traces);

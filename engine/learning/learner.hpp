@@ -45,7 +45,15 @@ struct IterationResult {
   Mat outcomes;  // N x d, in the learner's outcome space
   std::vector<Rollout> rollouts;
   UpdateReport report;
+  // Rollout i ran with seed mix_seed(rollout_seed, i); `traced` when every rollout kept its trace.
+  std::uint64_t rollout_seed = 0;
+  bool traced = false;
 };
+
+// Runs an iteration's rollouts again with their traces, on the task that made them: a rollout's
+// numbers do not depend on whether it keeps its trace (a test checks every task), so only the
+// traces are new. For a live session that traces only the iterations a frame can show.
+void add_traces(IterationResult& it, const Task& task, ThreadPool* pool);
 
 // Maps the iteration's outcomes (and their extrinsic rewards) to the rewards the update sees;
 // the human-feedback model plugs in here.

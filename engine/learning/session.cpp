@@ -511,6 +511,7 @@ void LearningSession::publish(std::shared_ptr<const IterationResult> last, std::
   s->paused = paused_;
   s->policy = learner_->policy();
   s->task = task_;
+  s->traced = last && last->traced ? last : traced_;
   s->last = std::move(last);
   s->history = history_;
   s->messages = std::move(messages);
@@ -523,6 +524,12 @@ void LearningSession::publish(std::shared_ptr<const IterationResult> last, std::
     current_ = std::move(s);
   }
   changed_.notify_all();
+}
+
+void LearningSession::trace_last() {
+  auto traced = std::make_shared<IterationResult>(*last_);
+  add_traces(*traced, *last_task_, pool_.get());
+  last_ = traced_ = std::move(traced);
 }
 
 void LearningSession::run() {
@@ -542,9 +549,13 @@ void LearningSession::run() {
     unreported_.clear();
     const bool had_commands = !c.empty();
     apply(c, messages);
-    if (c.reset) last_.reset();
+    if (c.reset) {
+      last_.reset();
+      traced_.reset();
+    }
     const bool run_one = !paused_ || c.steps > 0;
     if (!run_one) {
+      if (last_ && !last_->traced) trace_last();
       if (had_commands) publish(last_, messages);
       unreported_ = std::move(messages);
       continue;
@@ -571,10 +582,16 @@ void LearningSession::run() {
     const RewardShaping shaping = [&model, alpha](const Mat& outcomes, const OutcomeSpace&, const Vec& rewards) {
       return model.shape_rewards(rewards, outcomes, alpha);
     };
-    IterationResult it = learner_->step(config_.update, pool_.get(), /*keep_traces=*/true, shaping);
+    const bool trace = paused_ || last_start - traced_at_ >= kTraceInterval;
+    IterationResult it = learner_->step(config_.update, pool_.get(), trace, shaping);
     history_.push_back(it.metrics);
     for (const auto& w : it.report.warnings) messages.push_back(w);
     last_ = std::make_shared<const IterationResult>(std::move(it));
+    last_task_ = task_;
+    if (trace) {
+      traced_ = last_;
+      traced_at_ = last_start;
+    }
     publish(last_, std::move(messages));
   }
 }

@@ -35,9 +35,14 @@ struct Snapshot {
   bool paused = false;
   Gaussian policy;                   // after the update
   std::shared_ptr<const Task> task;  // the task the rollouts came from
-  // Samples, rollouts (with traces), update report: shared with the learner thread's copy and
-  // the snapshots after it, never copied.
+  // Samples, rollouts, update report: shared with the learner thread's copy and the snapshots
+  // after it, never copied.
   std::shared_ptr<const IterationResult> last;
+  // The latest iteration whose rollouts carry their traces, for the scenes' replay: `last` itself
+  // when it has them, which it always has while paused. A session learning faster than
+  // kTraceInterval traces only an iteration that far from the last traced one (a frame shows one
+  // iteration; rollouts give the same numbers either way).
+  std::shared_ptr<const IterationResult> traced;
   MetricHistory history;              // one entry per completed iteration
   std::vector<std::string> messages;  // warnings of the last iteration and command errors
   // Human feedback for the current outcome space (the log and its fitted utility) and the
@@ -64,6 +69,10 @@ struct PendingCommands {
 
 class LearningSession {
  public:
+  // While learning, the shortest time between two traced iterations: about twice the live
+  // window's redraw rate of a scene.
+  static constexpr std::chrono::milliseconds kTraceInterval{33};
+
   explicit LearningSession(ExperimentConfig config, bool start_paused = false);
   // From a parsed session file (see load()).
   LearningSession(const nlohmann::json& saved, bool start_paused, const std::string& context);
@@ -111,6 +120,9 @@ class LearningSession {
   void apply(PendingCommands& c, std::vector<std::string>& messages);
   void rebuild_learner();
   void publish(std::shared_ptr<const IterationResult> last, std::vector<std::string> messages);
+  // Paused on an iteration that was not traced: traces it now, so that the scene shows the very
+  // samples the samples panel ranks.
+  void trace_last();
   FeedbackModel& feedback_for_current_space();
   nlohmann::json to_json() const;
 
@@ -131,7 +143,10 @@ class LearningSession {
   MetricHistory history_;
   std::map<std::string, FeedbackModel> feedback_;  // one log per outcome space
   std::shared_ptr<const IterationResult> last_;    // kept in snapshots published for commands
-  std::vector<std::string> unreported_;            // messages not yet in an iteration's snapshot
+  std::shared_ptr<const IterationResult> traced_;  // the latest traced iteration (Snapshot::traced)
+  std::shared_ptr<const Task> last_task_;          // the task last_'s rollouts ran on
+  std::chrono::steady_clock::time_point traced_at_{};
+  std::vector<std::string> unreported_;  // messages not yet in an iteration's snapshot
   double alpha_ = 0.0;
   std::thread thread_;
 };

@@ -34,7 +34,34 @@ TEST(Session, RunsIterationsInTheBackgroundAndPublishesSnapshots) {
   ASSERT_NE(snap->last, nullptr);
   EXPECT_EQ(snap->history.size(), static_cast<std::size_t>(snap->iteration));
   EXPECT_EQ(snap->last->rollouts.size(), 12u);
-  EXPECT_NE(trace_as<ReacherTrace>(snap->last->rollouts[0]), nullptr);
+  // The first iteration is traced, so the scenes have something to replay from the start.
+  ASSERT_NE(snap->traced, nullptr);
+  EXPECT_NE(trace_as<ReacherTrace>(snap->traced->rollouts[0]), nullptr);
+  EXPECT_LE(snap->traced->metrics.iteration, snap->last->metrics.iteration);
+}
+
+// Learning at full speed, most iterations go untraced; paused, the snapshot's last iteration has
+// every trace and is the one the scenes replay, with the numbers it was learned with.
+TEST(Session, PausedTheLastIterationIsTracedAndReplayed) {
+  LearningSession s(tiny());
+  ASSERT_TRUE(s.wait_for_iteration(20, std::chrono::seconds(60)));
+  s.set_paused(true);
+  std::shared_ptr<const Snapshot> snap;
+  for (int i = 0; i < 6000; ++i) {
+    snap = s.snapshot();
+    if (snap->paused) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(snap->paused);
+  ASSERT_NE(snap->last, nullptr);
+  EXPECT_EQ(snap->traced, snap->last);
+  EXPECT_TRUE(snap->last->traced);
+  ASSERT_EQ(snap->last->rollouts.size(), 12u);
+  for (std::size_t i = 0; i < snap->last->rollouts.size(); ++i) {
+    EXPECT_NE(trace_as<ReacherTrace>(snap->last->rollouts[i]), nullptr);
+    EXPECT_EQ(snap->last->rollouts[i].reward, snap->last->rewards[static_cast<Eigen::Index>(i)]);
+  }
+  EXPECT_EQ(snap->history.back().iteration, snap->last->metrics.iteration);
 }
 
 TEST(Session, CommandsApplyBetweenIterations) {

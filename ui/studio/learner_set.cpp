@@ -25,6 +25,7 @@ std::shared_ptr<const Snapshot> LearnerSet::view(int i) {
       s->outcome == prev->outcome) {
     auto merged = std::make_shared<Snapshot>(*s);
     merged->last = prev->last;
+    merged->traced = prev->traced;
     l.shown = std::move(merged);
   } else {
     l.shown = s;

@@ -12,13 +12,13 @@ namespace es::studio {
 
 // "REPS: iteration 12": the learner and the iteration the snapshot shows.
 std::string snapshot_title(const Snapshot& s);
-// The last iteration's traces of the task's type, read in place (each task's live scene in
-// ui/studio/scenes/ asks for its own, every frame).
+// The traces of the task's type of the latest traced iteration (the last one while paused), read
+// in place (each task's live scene in ui/studio/scenes/ asks for its own, every frame).
 template <class Trace>
 std::vector<const Trace*> snapshot_trace_pointers(const Snapshot& s) {
   std::vector<const Trace*> out;
-  if (!s.last) return out;
-  for (const Rollout& r : s.last->rollouts) {
+  if (!s.traced) return out;
+  for (const Rollout& r : s.traced->rollouts) {
     if (const Trace* t = trace_as<Trace>(r)) out.push_back(t);
   }
   return out;
