@@ -106,19 +106,33 @@ IterationMetrics measure_iteration(const Gaussian& policy, const Vec& rewards, c
   return m;
 }
 
-void add_traces(IterationResult& it, const Task& task, ThreadPool* pool) {
-  if (it.traced) return;
-  const auto N = static_cast<std::size_t>(it.theta.rows());
-  if (it.rollouts.size() != N) throw std::logic_error("add_traces: the iteration's rollouts and samples differ");
+namespace {
+
+// The rollouts of the samples `theta` (one per row), sample i with seed mix_seed(seed, i): in
+// parallel with a pool, the same numbers either way.
+std::vector<Rollout> run_rollouts(const Task& task, const Mat& theta, std::uint64_t seed, bool keep_traces,
+                                  ThreadPool* pool) {
+  const auto N = static_cast<std::size_t>(theta.rows());
+  std::vector<Rollout> rollouts(N);
   auto body = [&](std::size_t i) {
-    it.rollouts[i] =
-        task.rollout(it.theta.row(static_cast<Eigen::Index>(i)).transpose(), mix_seed(it.rollout_seed, i), true);
+    rollouts[i] = task.rollout(theta.row(static_cast<Eigen::Index>(i)).transpose(), mix_seed(seed, i), keep_traces);
   };
   if (pool && pool->size() > 1) {
     pool->parallel_for(N, body);
   } else {
     for (std::size_t i = 0; i < N; ++i) body(i);
   }
+  return rollouts;
+}
+
+}  // namespace
+
+void add_traces(IterationResult& it, const Task& task, ThreadPool* pool) {
+  if (it.traced) return;
+  if (it.rollouts.size() != static_cast<std::size_t>(it.theta.rows())) {
+    throw std::logic_error("add_traces: the iteration's rollouts and samples differ");
+  }
+  it.rollouts = run_rollouts(task, it.theta, it.rollout_seed, true, pool);
   it.traced = true;
 }
 
@@ -128,19 +142,9 @@ IterationResult Learner::step(const UpdateSettings& settings, ThreadPool* pool, 
   res.policy_before = policy_;
   const auto N = static_cast<std::size_t>(samples_);
   res.theta = policy_.sample(rng_, samples_);
-  res.rollouts.resize(N);
-  const std::uint64_t iter_seed = mix_seed(seed_, static_cast<std::uint64_t>(iteration_));
-  res.rollout_seed = iter_seed;
+  res.rollout_seed = mix_seed(seed_, static_cast<std::uint64_t>(iteration_));
   res.traced = keep_traces;
-  auto body = [&](std::size_t i) {
-    res.rollouts[i] =
-        task_->rollout(res.theta.row(static_cast<Eigen::Index>(i)).transpose(), mix_seed(iter_seed, i), keep_traces);
-  };
-  if (pool && pool->size() > 1) {
-    pool->parallel_for(N, body);
-  } else {
-    for (std::size_t i = 0; i < N; ++i) body(i);
-  }
+  res.rollouts = run_rollouts(*task_, res.theta, res.rollout_seed, keep_traces, pool);
 
   const OutcomeSpace& space = outcome_space();
   res.rewards.resize(samples_);

@@ -511,7 +511,7 @@ void LearningSession::publish(std::shared_ptr<const IterationResult> last, std::
   s->paused = paused_;
   s->policy = learner_->policy();
   s->task = task_;
-  s->traced = last && last->traced ? last : traced_;
+  s->traced = traced_;  // last itself whenever last has its traces (run, trace_last)
   s->last = std::move(last);
   s->history = history_;
   s->messages = std::move(messages);

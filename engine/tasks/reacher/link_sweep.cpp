@@ -15,6 +15,11 @@ b2Transform body_transform(double cx, double cy, double angle) {
   return xf;
 }
 
+// Link j's centre at pose k, in Box2D's floats.
+b2Vec2 centre(const LinkPoses& poses, int k, int j) {
+  return {static_cast<float>(poses.cx(k, j)), static_cast<float>(poses.cy(k, j))};
+}
+
 // The links as Box2D bodies, kinematic and without fixtures: what they are for here is where
 // Box2D's integrator puts them after a step, and a fixture changes nothing of that.
 class LinkBodies {
@@ -24,7 +29,7 @@ class LinkBodies {
     for (int j = 0; j < poses.links(); ++j) {
       b2BodyDef def;
       def.type = b2_kinematicBody;
-      def.position.Set(static_cast<float>(poses.cx(k, j)), static_cast<float>(poses.cy(k, j)));
+      def.position = centre(poses, k, j);
       def.angle = static_cast<float>(poses.angle(k, j));
       links_.push_back(world_.CreateBody(&def));
     }
@@ -35,11 +40,10 @@ class LinkBodies {
   void step(const LinkPoses& poses, int k, double dt) {
     const float h = static_cast<float>(dt);
     for (int j = 0; j < poses.links(); ++j) {
-      const b2Transform x0 = body_transform(poses.cx(k, j), poses.cy(k, j), poses.angle(k, j));
-      const b2Vec2 c1(static_cast<float>(poses.cx(k + 1, j)), static_cast<float>(poses.cy(k + 1, j)));
+      const b2Vec2 c0 = centre(poses, k, j), c1 = centre(poses, k + 1, j);
       const float a0 = static_cast<float>(poses.angle(k, j)), a1 = static_cast<float>(poses.angle(k + 1, j));
-      links_[j]->SetTransform(x0.p, a0);
-      links_[j]->SetLinearVelocity(b2Vec2((c1.x - x0.p.x) / h, (c1.y - x0.p.y) / h));
+      links_[j]->SetTransform(c0, a0);
+      links_[j]->SetLinearVelocity(b2Vec2((c1.x - c0.x) / h, (c1.y - c0.y) / h));
       links_[j]->SetAngularVelocity((a1 - a0) / h);
     }
     world_.Step(h, 1, 1);
