@@ -18,6 +18,7 @@
 #include "ui/gl/gl.hpp"
 #include "ui/gl/gl_loader.hpp"
 #include "ui/studio/config_dir.hpp"
+#include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
 #include "ui/studio/learner_set.hpp"
 
@@ -137,8 +138,7 @@ int run_window(WindowOptions o) {
       glfwSetWindowUserPointer(window, &app);
       FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); buffer swap
       using seconds = std::chrono::duration<double>;
-      const seconds active_period(1.0 / std::max(o.max_fps, 1)), idle_period(1.0 / std::max(o.idle_fps, 1));
-      auto last_input = std::chrono::steady_clock::now();
+      FramePacer pacer(o.max_fps, o.idle_fps, std::chrono::steady_clock::now());
       LearnerRate learner_rate;
       for (int frame = 0; !glfwWindowShouldClose(window) && !app.quit_requested(); ++frame) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -183,16 +183,19 @@ int run_window(WindowOptions o) {
         }
         if (last) break;
         if (o.vsync) {
-          const auto now = std::chrono::steady_clock::now();
-          const bool idle = now - last_input >= seconds(1.0);
-          app.set_idle(idle);
-          const auto next =
-              t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(idle ? idle_period : active_period);
-          if (now < next) {
+          auto now = std::chrono::steady_clock::now();
+          app.set_idle(pacer.idle(now));
+          auto next = pacer.next_frame(t0, now);
+          while (now < next) {
             glfwWaitEventsTimeout(seconds(next - now).count());
-            // Woken before the deadline: input arrived (its callbacks have queued it for ImGui).
+            // Woken before the deadline: input arrived (its callbacks have queued it for ImGui,
+            // which reads every event queued by the next frame).
             const auto woke = std::chrono::steady_clock::now();
-            if (woke + std::chrono::milliseconds(1) < next) last_input = woke;
+            if (woke + std::chrono::milliseconds(1) < next) {
+              pacer.input(woke);
+              next = pacer.next_frame(t0, woke);
+            }
+            now = woke;
           }
         }
       }

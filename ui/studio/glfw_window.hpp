@@ -12,8 +12,8 @@ struct WindowOptions {
   AppOptions app;
   int width = 1280, height = 720;
   bool vsync = true;
-  // Frame pacing (with vsync): the loop waits out the rest of the frame's period after each
-  // swap, woken at once by input. A display that does not pace swaps (Xvfb, some drivers) would
+  // Frame pacing (with vsync; ui/studio/frame_pacer.hpp): the loop waits out the rest of the
+  // frame's period after each swap, woken early by input. A display that does not pace swaps (Xvfb, some drivers) would
   // otherwise be drawn as fast as the CPU allows, and under llvmpipe a 1280x720 frame costs
   // about 15 ms of CPU: frames nobody needs, taken from the learner. For a second after any
   // input the window draws at max_fps; otherwise at idle_fps, enough to watch learning. With
