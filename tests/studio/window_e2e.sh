@@ -111,4 +111,9 @@ size=$(identify -format "%wx%h" "$shot")
 # window a handful).
 colours=$(identify -format "%k" "$shot")
 [ "$colours" -ge 500 ] || { echo "screenshot $shot has only $colours colours"; exit 1; }
+# The pictures are drawn in an EGL surfaceless context on rasteriser threads of their own: the
+# fallback (a hidden window sharing the window's rasteriser) says so, and Debian 12 has EGL.
+if grep -q "pictures share the window's rasteriser\|pictures are drawn on the UI thread" "$out/app.log"; then
+  echo "the picture thread has no context of its own:"; cat "$out/app.log"; exit 1
+fi
 echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), exit 0"

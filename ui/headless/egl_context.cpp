@@ -8,6 +8,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "ui/gl/gl.hpp"
 
 namespace es::ui {
 namespace {
@@ -53,9 +56,31 @@ struct EglApi {
   EglApi& operator=(const EglApi&) = delete;
 };
 
+// Entry points of every kind the pictures use (clears, buffers, textures, framebuffers, shaders,
+// vertex arrays, read-back): if EGL hands out the ones glad already holds for these, it hands
+// out GLVND's dispatch stubs, which call whichever context is current on the calling thread.
+bool egl_gives_the_loaded_entry_points(PFNEGLGETPROCADDRESSPROC get) {
+  const std::pair<const char*, void*> loaded[] = {
+      {"glClear", reinterpret_cast<void*>(glad_glClear)},
+      {"glDrawArrays", reinterpret_cast<void*>(glad_glDrawArrays)},
+      {"glBufferData", reinterpret_cast<void*>(glad_glBufferData)},
+      {"glTexImage2D", reinterpret_cast<void*>(glad_glTexImage2D)},
+      {"glBindFramebuffer", reinterpret_cast<void*>(glad_glBindFramebuffer)},
+      {"glUseProgram", reinterpret_cast<void*>(glad_glUseProgram)},
+      {"glGenVertexArrays", reinterpret_cast<void*>(glad_glGenVertexArrays)},
+      {"glReadPixels", reinterpret_cast<void*>(glad_glReadPixels)},
+  };
+  for (const auto& [name, pointer] : loaded) {
+    if (!pointer || reinterpret_cast<void*>(get(name)) != pointer) return false;
+  }
+  return true;
+}
+
 class EglContext final : public HeadlessContext {
  public:
-  EglContext() {
+  // load_gl: load glad from this context (the first context of the process); otherwise glad
+  // stays as loaded, and the context is refused unless EGL gives the same entry points.
+  explicit EglContext(bool load_gl_functions) {
     display_ = egl_.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (display_ == EGL_NO_DISPLAY || !egl_.Initialize(display_, &major, &minor)) {
@@ -78,8 +103,14 @@ class EglContext final : public HeadlessContext {
       throw std::runtime_error("EGL backend: no OpenGL 3.3 core context, error " + hex(egl_.GetError()));
     }
     make_current();
-    // eglGetProcAddress has glad's loader signature (a name in, a function pointer out).
-    info_ = load_gl(reinterpret_cast<GlProcLoader>(egl_.GetProcAddress));
+    if (load_gl_functions) {
+      // eglGetProcAddress has glad's loader signature (a name in, a function pointer out).
+      info_ = load_gl(reinterpret_cast<GlProcLoader>(egl_.GetProcAddress));
+    } else if (!egl_gives_the_loaded_entry_points(egl_.GetProcAddress)) {
+      throw std::runtime_error("EGL backend: its GL entry points are not the ones already loaded (no GLVND?)");
+    } else {
+      info_ = current_gl_info();
+    }
   }
   ~EglContext() override {
     if (context_ != EGL_NO_CONTEXT) {
@@ -114,7 +145,11 @@ class EglContext final : public HeadlessContext {
 }  // namespace
 
 std::unique_ptr<HeadlessContext> make_egl_context() {
-  return std::make_unique<EglContext>();
+  return std::make_unique<EglContext>(true);
+}
+
+std::unique_ptr<HeadlessContext> make_egl_context_for_loaded_gl() {
+  return std::make_unique<EglContext>(false);
 }
 
 }  // namespace es::ui

@@ -17,6 +17,7 @@
 #include "ui/export/png.hpp"
 #include "ui/gl/gl.hpp"
 #include "ui/gl/gl_loader.hpp"
+#include "ui/headless/egl_context.hpp"
 #include "ui/studio/config_dir.hpp"
 #include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
@@ -57,9 +58,23 @@ ui::Image read_back_buffer(int w, int h) {
   return img;
 }
 
-// The picture thread's context: a hidden window's, made current on that thread. GLFW creates
-// windows on the main thread only; a context may be made current on any thread. The GL entry
-// points glad loaded dispatch to whichever context is current on the calling thread (GLVND).
+// The picture thread's context: an EGL surfaceless one, made on that thread. Its display is an
+// llvmpipe screen of its own, so its pictures rasterise on rasteriser threads of their own, at
+// the picture thread's priority (nice 15). A hidden window's context would share the window's
+// screen, whose one pair of rasteriser threads (Mesa 22.3) takes the scenes of both contexts in
+// turn: a frame's swap then waited behind a picture being rasterised. The GL entry points glad
+// loaded from GLFW dispatch to whichever context is current on the calling thread (GLVND);
+// make_egl_context_for_loaded_gl checks that EGL gives the same ones.
+class SurfacelessContext : public PictureContext {
+ public:
+  explicit SurfacelessContext(std::unique_ptr<ui::HeadlessContext> context) : context_(std::move(context)) {}
+
+ private:
+  std::unique_ptr<ui::HeadlessContext> context_;
+};
+
+// Where EGL is missing or refused: a hidden window's context, made current on the picture
+// thread (GLFW creates windows on the main thread only; a context may be made current on any).
 class HiddenWindowContext : public PictureContext {
  public:
   explicit HiddenWindowContext(GLFWwindow* window) { glfwMakeContextCurrent(window); }
@@ -129,7 +144,14 @@ int run_window(WindowOptions o) {
     GLFWwindow* hidden = glfwCreateWindow(16, 16, "pictures", nullptr, nullptr);
     glfwMakeContextCurrent(window);  // creating a window may leave its context current
     if (hidden) {
-      o.app.picture_context = [hidden] { return std::make_unique<HiddenWindowContext>(hidden); };
+      o.app.picture_context = [hidden]() -> std::unique_ptr<PictureContext> {
+        try {
+          return std::make_unique<SurfacelessContext>(ui::make_egl_context_for_loaded_gl());
+        } catch (const std::exception& e) {
+          std::cerr << "warning: " << e.what() << "; pictures share the window's rasteriser\n";
+          return std::make_unique<HiddenWindowContext>(hidden);
+        }
+      };
     } else {
       std::cerr << "warning: no second GL context; pictures are drawn on the UI thread\n";
     }
