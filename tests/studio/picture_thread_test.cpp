@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "ui/headless/headless_context.hpp"
 
@@ -64,6 +67,35 @@ TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
   ASSERT_TRUE(q);
   EXPECT_EQ(q->image.pixel(8, 8)[2], 255);
   EXPECT_TRUE(pictures.failed().empty());
+}
+
+// What the UI thread releases (snapshots it no longer shows) is freed on the picture thread.
+TEST(PictureThread, FreesWhatItIsHandedOnItsOwnThread) {
+  struct Recorder {
+    std::atomic<bool>* done;
+    std::thread::id* freed_on;
+    ~Recorder() {
+      *freed_on = std::this_thread::get_id();
+      done->store(true);
+    }
+  };
+  std::atomic<bool> done{false};
+  std::thread::id freed_on;
+  PictureThread pictures(headless());
+  {
+    std::vector<std::shared_ptr<const void>> objects;
+    objects.push_back(std::make_shared<const Recorder>(Recorder{&done, &freed_on}));
+    // (the temporary Recorder above was freed here; the shared one is what counts)
+    done = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    pictures.release(std::move(objects));
+    while (!done && std::chrono::steady_clock::now() < deadline) {
+      pictures.release({});  // hands over what a held lock kept back, as each frame does
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+  }
+  ASSERT_TRUE(done);
+  EXPECT_NE(freed_on, std::this_thread::get_id());
 }
 
 // A thread that cannot make its context says why (the canvases then draw on the UI thread).

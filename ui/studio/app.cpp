@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <utility>
+#include <vector>
+
 #include "ui/draw/font_data.hpp"
 #include "ui/studio/app_state.hpp"
 #include "ui/studio/controls_panel.hpp"
@@ -75,7 +78,7 @@ App::~App() = default;
 
 void App::frame() {
   AppState& st = *st_;
-  st.frame_snapshot = st.learners.active_snapshot();
+  std::shared_ptr<const Snapshot> previous = std::exchange(st.frame_snapshot, st.learners.active_snapshot());
   // Each snapshot's messages (warnings, rejected commands) go to the log once.
   for (int k = 0; k < st.learners.size(); ++k) {
     const auto s = st.learners.at(k).snapshot();
@@ -85,7 +88,7 @@ void App::frame() {
     for (const auto& m : s->messages)
       st.warning((st.learners.size() > 1 ? "learner " + std::to_string(k + 1) + ": " : "") + m);
   }
-  if (st.pictures && !st.pictures_failure_shown && !st.pictures->failed().empty()) {
+  if (st.pictures && !st.pictures_failure_shown && st.pictures->has_failed()) {
     st.warning("pictures are drawn on the UI thread (the picture thread stopped: " + st.pictures->failed() + ")");
     st.pictures_failure_shown = true;
   }
@@ -109,6 +112,10 @@ void App::frame() {
   draw_plots_panel(st);
   place("Samples");
   draw_samples_panel(st);
+  // Snapshots no longer shown are freed on the picture thread (PictureThread::release).
+  std::vector<std::shared_ptr<const void>> retired = st.learners.take_retired();
+  if (previous) retired.push_back(std::move(previous));
+  if (st.pictures) st.pictures->release(std::move(retired));
 }
 
 LearnerSet& App::learners() {

@@ -20,6 +20,8 @@ std::shared_ptr<const Snapshot> LearnerSet::view(int i) {
   Learner& l = learners_[static_cast<std::size_t>(i)];
   auto s = l.session->snapshot();
   if (s == l.raw) return l.shown;
+  if (l.raw) retired_.push_back(l.raw);
+  if (l.shown && l.shown != l.raw) retired_.push_back(l.shown);
   const auto& prev = l.shown;
   if (!s->last && prev && prev->last && s->iteration == prev->iteration && s->iteration > 0 &&
       s->outcome == prev->outcome) {

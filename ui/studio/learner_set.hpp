@@ -5,6 +5,7 @@
 // pause, step, reset, rate cap) go to all of them; the others to the active learner only.
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/learning/session.hpp"
@@ -38,6 +39,10 @@ class LearnerSet {
   // keeps them unless the learner was reset or its outcome space changed. UI thread only.
   std::shared_ptr<const Snapshot> view(int i);
   std::shared_ptr<const Snapshot> active_snapshot() { return view(active_); }
+  // The snapshots view() stopped showing since the last call. The UI thread hands them to the
+  // picture thread (PictureThread::release) rather than free a table tennis iteration's traces
+  // itself; dropping them here is as correct, only slower.
+  std::vector<std::shared_ptr<const void>> take_retired() { return std::exchange(retired_, {}); }
 
   // A new learner on the same task and seed (a copy of the active one's configuration with
   // `algorithm` and `beta`); every learner restarts so their curves line up. False at the cap.
@@ -67,6 +72,7 @@ class LearnerSet {
   int active_ = 0;
   bool paused_ = false;
   double rate_ = 0.0;
+  std::vector<std::shared_ptr<const void>> retired_;
 };
 
 }  // namespace es::studio

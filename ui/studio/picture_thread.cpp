@@ -28,7 +28,19 @@ PictureThread::~PictureThread() {
 void PictureThread::submit(const void* canvas, std::function<ui::DrawList()> build, int width, int height) {
   {
     std::lock_guard lock(mutex_);
-    waiting_[canvas] = Job{std::move(build), width, height};
+    Job& job = waiting_[canvas];
+    // A job replaced before it started may hold the last reference to a snapshot.
+    if (job.build && !has_failed()) released_.push_back(std::make_shared<const Job>(std::move(job)));
+    job = Job{std::move(build), width, height};
+  }
+  wake_.notify_one();
+}
+
+void PictureThread::release(std::vector<std::shared_ptr<const void>> objects) {
+  if (objects.empty() || has_failed()) return;  // (a stopped thread frees nothing: drop them here)
+  {
+    std::lock_guard lock(mutex_);
+    released_.insert(released_.end(), std::make_move_iterator(objects.begin()), std::make_move_iterator(objects.end()));
   }
   wake_.notify_one();
 }
@@ -65,14 +77,18 @@ void PictureThread::run(const ContextFactory& make_context) {
       for (;;) {
         const void* canvas = nullptr;
         Job job;
+        std::vector<std::shared_ptr<const void>> released;  // dropped here, outside the lock
         {
           std::unique_lock lock(mutex_);
-          wake_.wait(lock, [&] { return stop_ || !waiting_.empty(); });
+          wake_.wait(lock, [&] { return stop_ || !waiting_.empty() || !released_.empty(); });
           if (stop_) break;
+          released.swap(released_);
+          if (waiting_.empty()) continue;
           canvas = waiting_.begin()->first;
           job = std::move(waiting_.begin()->second);
           waiting_.erase(waiting_.begin());
         }
+        released.clear();
         const auto t0 = std::chrono::steady_clock::now();
         const ui::DrawList dl = job.build();
         auto& target = targets[canvas];
@@ -86,13 +102,19 @@ void PictureThread::run(const ContextFactory& make_context) {
         target->resolve();
         Picture p{target->read_pixels(), 0.0};
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::lock_guard lock(mutex_);
-        finished_[canvas] = std::move(p);
+        // The lock is held for a swap only. The picture it replaces (one the UI thread did not
+        // take) is freed after it: freeing an image is an munmap, and this thread runs below
+        // the UI thread, so any wait while it holds the lock would be the UI thread's.
+        {
+          std::lock_guard lock(mutex_);
+          std::swap(finished_[canvas], p);
+        }
       }
     }
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     failed_ = e.what();
+    has_failed_.store(true, std::memory_order_release);
   }
 }
 

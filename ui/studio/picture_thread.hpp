@@ -10,8 +10,10 @@
 // into a FrameTarget, reads it back and leaves the Image for take(), which the UI thread calls
 // each frame and uploads into the canvas's texture. The two threads share only what this class
 // guards with its one mutex: the jobs waiting (one per canvas, a newer one replaces an older one
-// nobody has started) and the pictures finished (one per canvas, the latest). No GL object is
+// nobody has started), the pictures finished (one per canvas, the latest) and what the UI thread
+// hands over to be released (snapshots it no longer shows, jobs replaced before they started). No GL object is
 // shared: each context has its own, so nothing depends on a driver's context sharing.
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <map>
@@ -20,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "ui/draw/draw_list.hpp"
 #include "ui/gl/image.hpp"
@@ -50,10 +53,16 @@ class PictureThread {
   // Never waits for drawing: the job replaces `canvas`'s job if that has not started. `build`
   // runs on the picture thread and must own (or share immutably) everything it reads.
   void submit(const void* canvas, std::function<ui::DrawList()> build, int width, int height);
+  // Lets the picture thread drop these references: the last owner of a snapshot frees its
+  // traces (thousands of vectors for a table tennis iteration, 1.6 ms measured), and that should
+  // not be the UI thread. Never waits for drawing.
+  void release(std::vector<std::shared_ptr<const void>> objects);
   // The latest picture of `canvas` finished since the last call, if any.
   std::optional<Picture> take(const void* canvas);
   // Empty while the thread works; the reason once it has stopped on an error.
   std::string failed() const;
+  // Whether the thread has stopped on an error (no lock).
+  bool has_failed() const { return has_failed_.load(std::memory_order_acquire); }
 
  private:
   struct Job {
@@ -66,7 +75,9 @@ class PictureThread {
   std::condition_variable wake_;
   std::map<const void*, Job> waiting_;
   std::map<const void*, Picture> finished_;
+  std::vector<std::shared_ptr<const void>> released_;  // dropped by the picture thread
   std::string failed_;
+  std::atomic<bool> has_failed_{false};
   bool stop_ = false;
   std::thread thread_;  // last: started once the members above exist
 };

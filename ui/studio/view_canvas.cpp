@@ -16,7 +16,7 @@ ViewCanvas::~ViewCanvas() {
 }
 
 bool ViewCanvas::threaded() const {
-  return pictures_ && pictures_->failed().empty();
+  return pictures_ && !pictures_->has_failed();
 }
 
 bool ViewCanvas::due(std::uint64_t view, std::uint64_t data, int w, int h, double now, double interval,
