@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
 # Frame-time benchmark of the real window under Xvfb, per task with learning running and the same
-# window paused (the idle baseline, measured in the same run at the same size): the median and
-# 95th percentile of the whole frame (event polling to buffer swap, no vsync wait; the first 30
-# frames are warm-up) and of app.frame() alone (the panels and pictures). Then the learner's
-# rate with the window open as a user gets it (frames paced, no input) against the same learner
-# headless (`empowered run`, as many threads, the same iterations from the start).
+# window paused (the baseline, measured in the same run at the same size), at three paces:
+#   unpaced       --no-vsync, frames back to back: the window takes every cycle it can, the
+#                 hardest case for the learner beside it (no user sees this pace);
+#   interactive   the pacing as shipped while a user works: the mouse moved over the scene at
+#                 60 Hz (xdotool), frames at most 60 a second;
+#   idle          the pacing as shipped while nobody touches the window (10 frames a second).
+# For each: the median and 95th percentile of the whole frame (event polling to buffer swap, no
+# wait for the next frame; the first 30 frames are warm-up) and of app.frame() alone (the
+# panels and pictures). Then the learner's rate with the window open, idle and interactive,
+# against the same learner headless (`empowered run`, as many threads, the same iterations from
+# the start).
 #   gui_bench.sh EMPOWERED_BINARY [FRAMES] [--json FILE]
 # --json writes every figure under a stable name: gui.frame_ms.p95.<task>[_paused],
 # gui.frame_ms.median.<task>[_paused], gui.app_frame_ms.p95.<task>[_paused],
-# gui.app_frame_ms.median.<task>[_paused], gui.p95_ratio_to_paused.<task>,
-# gui.learner_rate.<task> and gui.learner_rate.<task>_headless (iterations per second) and
-# gui.learner_rate_ratio.<task>.
+# gui.app_frame_ms.median.<task>[_paused] and gui.p95_ratio_to_paused.<task> (unpaced); the same
+# under gui.interactive.* and gui.idle.*; gui.learner_rate.<task> (idle window),
+# gui.interactive.learner_rate.<task>, gui.learner_rate.<task>_headless (iterations per second)
+# and gui.learner_rate_ratio.<task>, gui.interactive.learner_rate_ratio.<task>.
 set -euo pipefail
 bin="$1"
 frames="${2:-600}"
@@ -28,50 +35,84 @@ trap 'kill $xvfb 2>/dev/null || true; rm -rf "$out"' EXIT
 for _ in $(seq 50); do xdpyinfo -display "$display" >/dev/null 2>&1 && break; sleep 0.1; done
 export DISPLAY="$display"
 : > "$out/figures.txt"
+# Mouse motion at 60 Hz over the scene panel for the interactive pace (one xdotool process).
+mouse_chain=()
+for i in $(seq 2400); do mouse_chain+=(mousemove $((500 + (i % 2) * 7)) $((200 + (i % 3) * 5)) sleep 0.0166); done
+# window PACE MODE FRAMES: one run of the window; prints its report (frames, app.frame, learner).
+window() {
+  local pace=$1 mode=$2 n=$3 flags=() mouse=""
+  [ "$mode" = paused ] && flags+=(--paused)
+  [ "$pace" = unpaced ] && flags+=(--no-vsync)
+  if [ "$pace" = interactive ]; then
+    (sleep 0.3; exec xdotool "${mouse_chain[@]}") >/dev/null 2>&1 &
+    mouse=$!
+  fi
+  XDG_CONFIG_HOME="$out" "$bin" gui --task "$task" --frame-times --quit-after-frames "$n" --output-dir "$out" \
+    "${flags[@]}" 2>/dev/null | grep -A2 '^frames' | tr '\n' ' '
+  if [ -n "$mouse" ]; then kill "$mouse" 2>/dev/null || true; wait "$mouse" 2>/dev/null || true; fi
+}
+# The learner's iterations per second and its last iteration and threads, from a report.
+learner_of() { sed -E 's/.*learner: [0-9]+ iterations \(([0-9]+) to ([0-9]+)\) in .* = ([0-9.]+) per second, ([0-9]+) threads.*/\3 \2 \4/'; }
 for task in reacher table-tennis puck; do
-  for mode in learning paused; do
-    flags=()
-    [ "$mode" = paused ] && flags=(--paused)
-    report=$(XDG_CONFIG_HOME="$out" "$bin" gui --task "$task" --no-vsync --frame-times --quit-after-frames "$frames" \
-               --output-dir "$out" "${flags[@]}" 2>/dev/null | grep -A1 '^frames')
-    printf '%-13s %-8s %s\n' "$task" "$mode" "$(echo "$report" | tr '\n' ' ')"
-    echo "$task $mode $(echo "$report" | tr '\n' ' ')" >> "$out/figures.txt"
+  # (130 idle frames: 13 s at the idle rate.)
+  for pace in unpaced interactive idle; do
+    n=$frames
+    [ "$pace" = idle ] && n=130
+    for mode in learning paused; do
+      report=$(window "$pace" "$mode" "$n")
+      printf '%-13s %-11s %-8s %s\n' "$task" "$pace" "$mode" "$(echo "$report" | sed -E 's/ learner:.*//')"
+      echo "$task $pace $mode $report" >> "$out/figures.txt"
+      if [ "$mode" = learning ] && [ "$pace" != unpaced ]; then
+        read -r rate last threads < <(echo "$report" | learner_of)
+        echo "$task $pace rate $rate $last $threads" >> "$out/figures.txt"
+        [ "$pace" = idle ] && { idle_last=$last; idle_threads=$threads; idle_rate=$rate; }
+        [ "$pace" = interactive ] && interactive_rate=$rate
+      fi
+    done
   done
-  # The learner with the window paced as a user gets it (130 frames: 13 s at the idle rate).
-  rate=$(XDG_CONFIG_HOME="$out" "$bin" gui --task "$task" --frame-times --quit-after-frames 130 --output-dir "$out" \
-           2>/dev/null | grep '^learner:')
-  read -r window_rate last threads < <(echo "$rate" | sed -E 's/.* to ([0-9]+)\) in .* = ([0-9.]+) per second, ([0-9]+) threads/\2 \1 \3/')
+  # The learner headless on as many threads, as many iterations as the idle window's ran.
   rm -rf "$out/headless"
-  "$bin" run --task "$task" --trials 1 --iterations "$last" --threads "$threads" --out "$out/headless" >/dev/null
-  headless_rate=$(python3 -c "import json,sys; print($last / json.load(open(sys.argv[1]))['wall_seconds'])" \
+  "$bin" run --task "$task" --trials 1 --iterations "$idle_last" --threads "$idle_threads" --out "$out/headless" >/dev/null
+  headless_rate=$(python3 -c "import json,sys; print($idle_last / json.load(open(sys.argv[1]))['wall_seconds'])" \
                     "$out/headless/summary.json")
-  printf '%-13s learner  window %.2f / headless %.2f iterations per second (%s threads)\n' "$task" "$window_rate" \
-    "$headless_rate" "$threads"
-  echo "$task rate $window_rate $headless_rate" >> "$out/figures.txt"
+  printf '%-13s learner  window idle %.2f, interactive %.2f / headless %.2f iterations per second (%s threads)\n' \
+    "$task" "$idle_rate" "$interactive_rate" "$headless_rate" "$idle_threads"
+  echo "$task headless rate $headless_rate" >> "$out/figures.txt"
 done
 if [ -n "$json" ]; then
   python3 - "$out/figures.txt" "$json" <<'PY'
 import json, os, re, sys, tempfile
 figures = {}
+headless = {}
+rates = []
+prefix = {"unpaced": "gui.", "interactive": "gui.interactive.", "idle": "gui.idle."}
 for line in open(sys.argv[1]):
-    task, mode, report = line.split(" ", 2)
+    task, pace, mode, report = (line.rstrip("\n").split(" ", 3) + [""])[:4]
+    if pace == "headless":
+        headless[task] = float(report.split()[0])
+        continue
     if mode == "rate":
-        window, headless = (float(x) for x in report.split())
-        figures["gui.learner_rate." + task] = window
-        figures["gui.learner_rate." + task + "_headless"] = headless
-        figures["gui.learner_rate_ratio." + task] = window / headless
+        rates.append((task, pace, float(report.split()[0])))
         continue
     suffix = "" if mode == "learning" else "_paused"
     whole = re.search(r"median ([\d.]+) ms\s+p95 ([\d.]+) ms", report)
     frame = re.search(r"app\.frame\(\) \(panels, pictures\): median ([\d.]+) ms, p95 ([\d.]+) ms", report)
     if not whole or not frame:
-        sys.exit("gui_bench: no frame times for %s (%s): %r" % (task, mode, report))
-    figures["gui.frame_ms.median." + task + suffix] = float(whole.group(1))
-    figures["gui.frame_ms.p95." + task + suffix] = float(whole.group(2))
-    figures["gui.app_frame_ms.median." + task + suffix] = float(frame.group(1))
-    figures["gui.app_frame_ms.p95." + task + suffix] = float(frame.group(2))
-for task in sorted({k.split(".")[-1] for k in figures if k.startswith("gui.frame_ms.") and not k.endswith("_paused")}):
-    figures["gui.p95_ratio_to_paused." + task] = figures["gui.frame_ms.p95." + task] / figures["gui.frame_ms.p95." + task + "_paused"]
+        sys.exit("gui_bench: no frame times for %s (%s, %s): %r" % (task, pace, mode, report))
+    p = prefix[pace]
+    figures[p + "frame_ms.median." + task + suffix] = float(whole.group(1))
+    figures[p + "frame_ms.p95." + task + suffix] = float(whole.group(2))
+    figures[p + "app_frame_ms.median." + task + suffix] = float(frame.group(1))
+    figures[p + "app_frame_ms.p95." + task + suffix] = float(frame.group(2))
+    if mode == "paused":
+        figures[p + "p95_ratio_to_paused." + task] = (figures[p + "frame_ms.p95." + task] /
+                                                     figures[p + "frame_ms.p95." + task + "_paused"])
+for task, pace, rate in rates:
+    p = "gui." if pace == "idle" else "gui.interactive."
+    figures[p + "learner_rate." + task] = rate
+    figures[p + "learner_rate_ratio." + task] = rate / headless[task]
+for task, rate in headless.items():
+    figures["gui.learner_rate." + task + "_headless"] = rate
 path = sys.argv[2]
 fd, tmp = tempfile.mkstemp(dir=os.path.dirname(os.path.abspath(path)) or ".")
 with os.fdopen(fd, "w") as f:
