@@ -53,6 +53,7 @@ TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
   pictures.submit(&scene, filled(48, 30, ui::Color::rgb(0x0000ff)), 48, 30);
   pictures.submit(&scene, filled(64, 40, ui::Color::rgb(0xff0000)), 64, 40);
   pictures.submit(&outcomes, filled(16, 16, ui::Color::rgb(0x0000ff)), 16, 16);
+  pictures.wake();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.5);
   const auto p = wait_for(pictures, &scene, 64);
   ASSERT_TRUE(p) << pictures.failed();
@@ -89,8 +90,8 @@ TEST(PictureThread, FreesWhatItIsHandedOnItsOwnThread) {
     done = false;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     pictures.release(std::move(objects));
+    pictures.wake();
     while (!done && std::chrono::steady_clock::now() < deadline) {
-      pictures.release({});  // hands over what a held lock kept back, as each frame does
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   }

@@ -50,7 +50,7 @@ done
 [ -n "$display" ] || { echo "no X display could be started ($tries tried)"; exit 1; }
 export DISPLAY="$display"
 
-XDG_CONFIG_HOME="$out/config" "$bin" gui --samples 20 --output-dir "$out/shots" --quit-after-frames 100000 \
+XDG_CONFIG_HOME="$out/config" "$bin" gui --samples 20 --output-dir "$out/shots" --quit-after-frames 100000 --frame-times \
   >"$out/app.log" 2>&1 &
 app=$!
 
@@ -116,4 +116,8 @@ colours=$(identify -format "%k" "$shot")
 if grep -q "pictures share the window's rasteriser\|pictures are drawn on the UI thread" "$out/app.log"; then
   echo "the picture thread has no context of its own:"; cat "$out/app.log"; exit 1
 fi
+# ... and it kept drawing while the window ran (it is woken once a frame, after the swap; not
+# woken, it draws only the half dozen pictures asked for before it first waited).
+drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/app.log")
+[ "${drawn:-0}" -ge 20 ] || { echo "the picture thread drew ${drawn:-no} pictures:"; cat "$out/app.log"; exit 1; }
 echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), exit 0"

@@ -118,6 +118,10 @@ void App::frame() {
   if (st.pictures) st.pictures->release(std::move(retired));
 }
 
+void App::after_swap() {
+  if (st_->pictures) st_->pictures->wake();
+}
+
 LearnerSet& App::learners() {
   return st_->learners;
 }

@@ -43,6 +43,9 @@ class App {
   // Builds this frame's windows and redraws the panel pictures that changed. Never waits for
   // the learners: it shows the latest snapshot of each.
   void frame();
+  // The platform calls it after each buffer swap: wakes the picture thread for the pictures and
+  // releases the frame queued (PictureThread::wake).
+  void after_swap();
 
   LearnerSet& learners();
   AppSettings& settings();

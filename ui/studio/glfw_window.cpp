@@ -18,6 +18,7 @@
 #include "ui/gl/gl.hpp"
 #include "ui/gl/gl_loader.hpp"
 #include "ui/headless/egl_context.hpp"
+#include "ui/studio/app_state.hpp"
 #include "ui/studio/config_dir.hpp"
 #include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
@@ -96,7 +97,9 @@ class LearnerRate {
     char buf[200];
     std::snprintf(buf, sizeof buf, "learner: %d iterations (%d to %d) in %.2f s = %.2f per second, %d threads", done,
                   iteration0_, s->iteration, seconds, seconds > 0 ? done / seconds : 0.0, s->config.threads);
-    return buf;
+    const auto& pictures = app.state().pictures;
+    return std::string(buf) + "\npictures: " + std::to_string(pictures ? pictures->drawn() : 0) +
+           " drawn on the picture thread";
   }
 
  private:
@@ -194,6 +197,7 @@ int run_window(WindowOptions o) {
         }
         const auto ts = std::chrono::steady_clock::now();
         glfwSwapBuffers(window);
+        app.after_swap();
         const auto t1 = std::chrono::steady_clock::now();
         using ms_d = std::chrono::duration<double, std::milli>;
         const double ms = ms_d(t1 - t0).count();

@@ -33,7 +33,6 @@ void PictureThread::submit(const void* canvas, std::function<ui::DrawList()> bui
     if (job.build && !has_failed()) released_.push_back(std::make_shared<const Job>(std::move(job)));
     job = Job{std::move(build), width, height};
   }
-  wake_.notify_one();
 }
 
 void PictureThread::release(std::vector<std::shared_ptr<const void>> objects) {
@@ -42,6 +41,9 @@ void PictureThread::release(std::vector<std::shared_ptr<const void>> objects) {
     std::lock_guard lock(mutex_);
     released_.insert(released_.end(), std::make_move_iterator(objects.begin()), std::make_move_iterator(objects.end()));
   }
+}
+
+void PictureThread::wake() {
   wake_.notify_one();
 }
 
@@ -109,6 +111,7 @@ void PictureThread::run(const ContextFactory& make_context) {
           std::lock_guard lock(mutex_);
           std::swap(finished_[canvas], p);
         }
+        drawn_.fetch_add(1, std::memory_order_relaxed);
       }
     }
   } catch (const std::exception& e) {

@@ -50,17 +50,26 @@ class PictureThread {
   PictureThread(const PictureThread&) = delete;
   PictureThread& operator=(const PictureThread&) = delete;
 
-  // Never waits for drawing: the job replaces `canvas`'s job if that has not started. `build`
-  // runs on the picture thread and must own (or share immutably) everything it reads.
+  // submit and release queue work and never wait for drawing; neither wakes the thread (wake()).
+  // The job replaces `canvas`'s job if that has not started. `build` runs on the picture thread
+  // and must own (or share immutably) everything it reads.
   void submit(const void* canvas, std::function<ui::DrawList()> build, int width, int height);
   // Lets the picture thread drop these references: the last owner of a snapshot frees its
   // traces (thousands of vectors for a table tennis iteration, 1.6 ms measured), and that should
-  // not be the UI thread. Never waits for drawing.
+  // not be the UI thread.
   void release(std::vector<std::shared_ptr<const void>> objects);
+  // Wakes the thread for what submit and release queued. The window calls it once a frame,
+  // after the buffer swap, when the UI thread is about to wait for the next frame anyway. Woken
+  // in mid-frame (by submit, as before), the picture thread took the UI thread's core for 3-5 ms
+  // in one frame of twenty, inside the submit call (table tennis, idle pace, kernel 6.18);
+  // woken after the swap, the idle window's app.frame() p95 fell from 3.8 to 0.4 ms.
+  void wake();
   // The latest picture of `canvas` finished since the last call, if any.
   std::optional<Picture> take(const void* canvas);
   // Empty while the thread works; the reason once it has stopped on an error.
   std::string failed() const;
+  // Pictures drawn so far (for the window's frame-time report).
+  int drawn() const { return drawn_.load(std::memory_order_relaxed); }
   // Whether the thread has stopped on an error (no lock).
   bool has_failed() const { return has_failed_.load(std::memory_order_acquire); }
 
@@ -78,6 +87,7 @@ class PictureThread {
   std::vector<std::shared_ptr<const void>> released_;  // dropped by the picture thread
   std::string failed_;
   std::atomic<bool> has_failed_{false};
+  std::atomic<int> drawn_{0};
   bool stop_ = false;
   std::thread thread_;  // last: started once the members above exist
 };
