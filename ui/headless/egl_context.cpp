@@ -78,9 +78,28 @@ bool egl_gives_the_loaded_entry_points(PFNEGLGETPROCADDRESSPROC get) {
 
 class EglContext final : public HeadlessContext {
  public:
-  // load_gl: load glad from this context (the first context of the process); otherwise glad
+  // load_gl_functions: load glad from this context (the first context of the process); otherwise glad
   // stays as loaded, and the context is refused unless EGL gives the same entry points.
-  explicit EglContext(bool load_gl_functions) {
+  explicit EglContext(bool load_gl_functions) : owns_display_(load_gl_functions) {
+    try {
+      open(load_gl_functions);
+    } catch (...) {
+      close();  // a context refused must not stay current: the caller may fall back to another API's
+      throw;
+    }
+  }
+  ~EglContext() override { close(); }
+
+  std::string backend() const override { return "egl"; }
+  void make_current() override {
+    if (!egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+      throw std::runtime_error("EGL backend: eglMakeCurrent failed, error " + hex(egl_.GetError()));
+    }
+  }
+  const GlInfo& info() const override { return info_; }
+
+ private:
+  void open(bool load_gl_functions) {
     display_ = egl_.GetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
     if (display_ == EGL_NO_DISPLAY || !egl_.Initialize(display_, &major, &minor)) {
@@ -112,23 +131,17 @@ class EglContext final : public HeadlessContext {
       info_ = current_gl_info();
     }
   }
-  ~EglContext() override {
+  void close() {
     if (context_ != EGL_NO_CONTEXT) {
       egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       egl_.DestroyContext(display_, context_);
+      context_ = EGL_NO_CONTEXT;
     }
-    if (initialised_) egl_.Terminate(display_);
+    // One surfaceless display per process, whoever initialised it: eglTerminate would end it for
+    // every context on it, so the context for loaded functions (a second one) leaves it be.
+    if (initialised_ && owns_display_) egl_.Terminate(display_);
+    initialised_ = false;
   }
-
-  std::string backend() const override { return "egl"; }
-  void make_current() override {
-    if (!egl_.MakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
-      throw std::runtime_error("EGL backend: eglMakeCurrent failed, error " + hex(egl_.GetError()));
-    }
-  }
-  const GlInfo& info() const override { return info_; }
-
- private:
   static std::string hex(EGLint e) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(e));
@@ -138,6 +151,7 @@ class EglContext final : public HeadlessContext {
   EglApi egl_;
   EGLDisplay display_ = EGL_NO_DISPLAY;
   bool initialised_ = false;
+  bool owns_display_ = true;
   EGLContext context_ = EGL_NO_CONTEXT;
   GlInfo info_;
 };

@@ -1,11 +1,16 @@
 // The headless context, the single glad loader and the multisampled render target.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <thread>
+
 #include "engine/core/error.hpp"
 #include "tests/ui/golden.hpp"
 #include "tests/ui/test_renderer.hpp"
+#include "ui/gl/frame_target.hpp"
 #include "ui/gl/gl.hpp"
 #include "ui/gl/shader_sources.hpp"
+#include "ui/headless/egl_context.hpp"
 
 namespace es::ui {
 namespace {
@@ -30,6 +35,40 @@ TEST(HeadlessContext, ReportsTheBackendItWasAskedFor) {
   OffscreenRenderer& r = testing::renderer();
   EXPECT_EQ(r.backend(), asked == "auto" ? "osmesa" : asked);
   EXPECT_NE(r.info().renderer.find("llvmpipe"), std::string::npos) << r.info().renderer;
+}
+
+// The window's picture thread: a second thread gets an EGL context of its own and draws through
+// the entry points already loaded (GLVND's dispatch stubs call the context current on each
+// thread). Only when this binary's functions came from EGL (ES_GL=egl, tests/ui/egl_goldens.sh):
+// OSMesa's entry points are its own, and libEGL is never loaded next to it.
+TEST(HeadlessContext, ASecondThreadDrawsInAContextOfItsOwnThroughTheLoadedFunctions) {
+  OffscreenRenderer& r = testing::renderer();
+  if (r.backend() != "egl") GTEST_SKIP() << "the renderer is " << r.backend() << ", not egl";
+  Image drawn;
+  std::string error;
+  std::thread second([&] {
+    try {
+      const auto context = make_egl_context_for_loaded_gl();
+      FrameTarget target(8, 4, 1);
+      target.begin(0, 1, 0, 1);
+      target.resolve();
+      drawn = target.read_pixels();
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  });
+  second.join();
+  ASSERT_EQ(error, "");
+  ASSERT_EQ(drawn.width, 8);
+  EXPECT_EQ(drawn.pixel(3, 2)[0], 0);
+  EXPECT_EQ(drawn.pixel(3, 2)[1], 255);
+  // This thread's context is untouched: it still draws its own picture.
+  DrawList dl;
+  dl.begin_overlay(16, 8);
+  dl.rect_filled(0, 0, 16, 8, Color::rgb(0xff0000));
+  const Image mine = r.render(dl, 16, 8, Color::rgb(0x0000ff));
+  EXPECT_EQ(mine.pixel(8, 4)[0], 255);
+  EXPECT_EQ(mine.pixel(8, 4)[1], 0);
 }
 
 TEST(ShaderSources, EveryShaderIsEmbedded) {
