@@ -70,6 +70,27 @@ TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
   EXPECT_TRUE(pictures.failed().empty());
 }
 
+// The thread sleeps through a submit and draws once woken: the window wakes it after each swap,
+// never in mid-frame (PictureThread::wake).
+TEST(PictureThread, ASubmitAloneDoesNotWakeItAWakeDoes) {
+  PictureThread pictures(headless());
+  int scene = 0;
+  pictures.submit(&scene, filled(8, 8, ui::Color::rgb(0x00ff00)), 8, 8);
+  pictures.wake();
+  ASSERT_TRUE(wait_for(pictures, &scene, 8)) << pictures.failed();
+  // Long enough for the thread to be back in its wait even on a loaded machine (it runs at nice 15).
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const int drawn = pictures.drawn();
+  pictures.submit(&scene, filled(12, 8, ui::Color::rgb(0x0000ff)), 12, 8);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(pictures.drawn(), drawn);
+  EXPECT_FALSE(pictures.take(&scene));
+  pictures.wake();
+  const auto p = wait_for(pictures, &scene, 12);
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->image.pixel(6, 4)[2], 255);
+}
+
 // What the UI thread releases (snapshots it no longer shows) is freed on the picture thread.
 TEST(PictureThread, FreesWhatItIsHandedOnItsOwnThread) {
   struct Recorder {

@@ -116,8 +116,8 @@ colours=$(identify -format "%k" "$shot")
 if grep -q "pictures share the window's rasteriser\|pictures are drawn on the UI thread" "$out/app.log"; then
   echo "the picture thread has no context of its own:"; cat "$out/app.log"; exit 1
 fi
-# ... and it kept drawing while the window ran (it is woken once a frame, after the swap; not
-# woken, it draws only the half dozen pictures asked for before it first waited).
+# ... and it drew. (How many depends on the load: at nice 15 beside a full test run it drew 7 in
+# 3.5 s, idle 130; PictureThread.ASubmitAloneDoesNotWakeItAWakeDoes tests when it is woken.)
 drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/app.log")
-[ "${drawn:-0}" -ge 20 ] || { echo "the picture thread drew ${drawn:-no} pictures:"; cat "$out/app.log"; exit 1; }
-echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), exit 0"
+[ "${drawn:-0}" -ge 1 ] || { echo "the picture thread drew no picture:"; cat "$out/app.log"; exit 1; }
+echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), $drawn pictures, exit 0"
