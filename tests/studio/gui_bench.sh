@@ -70,7 +70,8 @@ for task in reacher table-tennis puck; do
       fi
     done
   done
-  # The learner headless on as many threads, as many iterations as the idle window's ran.
+  # The learner headless on as many threads, as many iterations as the idle window's ran: the
+  # reference of both rates (the interactive window runs fewer of the same iterations).
   rm -rf "$out/headless"
   "$bin" run --task "$task" --trials 1 --iterations "$idle_last" --threads "$idle_threads" --out "$out/headless" >/dev/null
   headless_rate=$(python3 -c "import json,sys; print($idle_last / json.load(open(sys.argv[1]))['wall_seconds'])" \

@@ -94,6 +94,7 @@ TEST(PictureThread, ASubmitAloneDoesNotWakeItAWakeDoes) {
 // What the UI thread releases (snapshots it no longer shows) is freed on the picture thread.
 TEST(PictureThread, FreesWhatItIsHandedOnItsOwnThread) {
   struct Recorder {
+    Recorder(std::atomic<bool>* d, std::thread::id* f) : done(d), freed_on(f) {}
     std::atomic<bool>* done;
     std::thread::id* freed_on;
     ~Recorder() {
@@ -106,9 +107,7 @@ TEST(PictureThread, FreesWhatItIsHandedOnItsOwnThread) {
   PictureThread pictures(headless());
   {
     std::vector<std::shared_ptr<const void>> objects;
-    objects.push_back(std::make_shared<const Recorder>(Recorder{&done, &freed_on}));
-    // (the temporary Recorder above was freed here; the shared one is what counts)
-    done = false;
+    objects.push_back(std::make_shared<const Recorder>(&done, &freed_on));
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     pictures.release(std::move(objects));
     pictures.wake();

@@ -13,12 +13,13 @@ struct WindowOptions {
   int width = 1280, height = 720;
   bool vsync = true;
   // Frame pacing (with vsync; ui/studio/frame_pacer.hpp): the loop waits out the rest of the
-  // frame's period after each swap, woken early by input. A display that does not pace swaps (Xvfb, some drivers) would
-  // otherwise be drawn as fast as the CPU allows, and under llvmpipe a 1280x720 frame costs
-  // about 15 ms of CPU: frames nobody needs, taken from the learner. For a second after any
-  // input the window draws at max_fps; otherwise at idle_fps, enough to watch learning. With
-  // the table tennis learner on one core of two, measured: 10 idle frames per second keep
-  // 0.89x of the headless learner's iterations per second, 15 keep 0.84x, 20 only 0.62x.
+  // frame's period after each swap, woken early by input. A display that does not pace swaps
+  // (Xvfb, some drivers) would otherwise be drawn as fast as the CPU allows, and under llvmpipe
+  // a 1280x720 frame costs about 15 ms of CPU: frames nobody needs, taken from the learner. For
+  // a second after any input the window draws at max_fps; otherwise at idle_fps, enough to watch
+  // learning. With the table tennis learner on one core of two, measured: 10 idle frames per
+  // second keep 0.89x of the headless learner's iterations per second, 15 keep 0.84x, 20 only
+  // 0.62x.
   int max_fps = 60, idle_fps = 10;
   std::filesystem::path config_dir;  // for imgui.ini; empty: the user's config dir
   // Test hooks

@@ -11,8 +11,9 @@
 // each frame and uploads into the canvas's texture. The two threads share only what this class
 // guards with its one mutex: the jobs waiting (one per canvas, a newer one replaces an older one
 // nobody has started), the pictures finished (one per canvas, the latest) and what the UI thread
-// hands over to be released (snapshots it no longer shows, jobs replaced before they started). No GL object is
-// shared: each context has its own, so nothing depends on a driver's context sharing.
+// hands over to be released (snapshots it no longer shows, jobs replaced before they started).
+// No GL object is shared: each context has its own, so nothing depends on a driver's context
+// sharing.
 #include <atomic>
 #include <condition_variable>
 #include <functional>
