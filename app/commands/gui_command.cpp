@@ -21,7 +21,7 @@ struct GuiFlags {
   std::string screenshot, config_dir, output_dir = "out/app", session;
   int quit_after_frames = -1;
   std::string rate_cap = "0";
-  bool paused = false, no_vsync = false, frame_times = false;
+  bool paused = false, no_vsync = false, frame_times = false, full_redraw = false;
 };
 
 int run_gui(const GuiFlags& f) {
@@ -43,6 +43,7 @@ int run_gui(const GuiFlags& f) {
   o.config_dir = f.config_dir;
   o.quit_after_frames = f.quit_after_frames;
   o.vsync = !f.no_vsync;
+  o.full_redraw = f.full_redraw;
   o.report_frame_times = f.frame_times;
   return studio::run_window(std::move(o));
 }
@@ -65,6 +66,8 @@ void add_gui_command(CLI::App& app) {
   cmd->add_option("--screenshot", f->screenshot, "write the whole window to this PNG at the last frame");
   cmd->add_option("--quit-after-frames", f->quit_after_frames, "close after this many frames");
   cmd->add_flag("--no-vsync", f->no_vsync, "do not wait for the display (frame-time benchmark)");
+  cmd->add_flag("--full-redraw", f->full_redraw,
+                "draw every frame whole, not only where it changed (frame-time benchmark's reference)");
   cmd->add_flag("--frame-times", f->frame_times, "print median and 95th percentile frame time on exit");
   cmd->callback([f] {
     const int status = run_gui(*f);

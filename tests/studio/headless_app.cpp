@@ -41,11 +41,14 @@ HeadlessApp::HeadlessApp(AppOptions options, int width, int height) : width_(wid
   setup_imgui_style();
   ImGui_ImplOpenGL3_Init("#version 330 core");
   window_ = std::make_unique<ui::FrameTarget>(width, height, 1);
+  retained_ = std::make_unique<RetainedFrame>();
   app_ = std::make_unique<App>(std::move(options));
 }
 
 HeadlessApp::~HeadlessApp() {
   app_.reset();  // learners and GL objects before the contexts
+  retained_.reset();
+  whole_.reset();
   window_.reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext(imgui_);
@@ -60,9 +63,8 @@ void HeadlessApp::frame(int n) {
     ImGui::NewFrame();
     app_->frame();
     ImGui::Render();
-    window_->begin(0.94f, 0.94f, 0.94f, 1.0f);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    window_->resolve();
+    retained_->draw(*ImGui::GetDrawData(), kWindowBackground);
+    retained_->present(window_->framebuffer());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 }
@@ -116,6 +118,14 @@ void HeadlessApp::settle() {
     idle = state().outcomes_job.busy() || state().tradeoff_job.busy() ? 0 : idle + 1;
     if (idle == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+}
+
+ui::Image HeadlessApp::whole_redraw() {
+  if (!whole_) whole_ = std::make_unique<ui::FrameTarget>(width_, height_, 1);
+  whole_->begin(kWindowBackground.x, kWindowBackground.y, kWindowBackground.z, kWindowBackground.w);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return whole_->read_pixels();
 }
 
 ui::Image HeadlessApp::screenshot() {

@@ -1,7 +1,7 @@
 #pragma once
 // The app under OSMesa with scripted input: the same App::frame() as the window, ImGui's
-// OpenGL3 backend drawing into a FrameTarget instead of a window, and mouse input set on
-// ImGuiIO directly (1.86 has no event queue yet). A fixed time step makes frames reproducible.
+// OpenGL3 backend drawing through the window's RetainedFrame into a FrameTarget instead of a window, and mouse input
+// set on ImGuiIO directly (1.86 has no event queue yet). A fixed time step makes frames reproducible.
 #include <imgui.h>
 
 #include <chrono>
@@ -13,6 +13,7 @@
 #include "ui/headless/headless_context.hpp"
 #include "ui/studio/app.hpp"
 #include "ui/studio/app_state.hpp"
+#include "ui/studio/retained_frame.hpp"
 
 namespace es::studio::testing {
 
@@ -33,6 +34,11 @@ class HeadlessApp {
   void click(ImVec2 p);  // move, press, release over three frames
   void drag(ImVec2 from, ImVec2 to, int steps = 8);
   ui::Image screenshot();  // the whole window after one more frame
+  // The window as the last frame left it; and the same frame drawn whole (no damage tracking),
+  // the reference a frame kept between frames must equal (call both right after frame()).
+  ui::Image pixels() const { return window_->read_pixels(); }
+  ui::Image whole_redraw();
+  double last_share() const { return retained_->last_share(); }  // of the pixels redrawn
   // Runs frames until no picture is being built in the background for a while (goldens).
   void settle();
 
@@ -43,7 +49,8 @@ class HeadlessApp {
  private:
   std::unique_ptr<ui::HeadlessContext> context_;
   ImGuiContext* imgui_ = nullptr;
-  std::unique_ptr<ui::FrameTarget> window_;
+  std::unique_ptr<ui::FrameTarget> window_, whole_;
+  std::unique_ptr<RetainedFrame> retained_;  // draws the frames into window_, as the window does
   std::unique_ptr<App> app_;
   int width_, height_;
 };

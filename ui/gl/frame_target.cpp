@@ -75,9 +75,13 @@ void FrameTarget::destroy() {
   msaa_fbo_ = resolve_fbo_ = msaa_color_ = msaa_depth_ = resolve_texture_ = 0;
 }
 
-void FrameTarget::begin(float r, float g, float b, float a) {
+void FrameTarget::bind() {
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : resolve_fbo_);
   glViewport(0, 0, width_, height_);
+}
+
+void FrameTarget::begin(float r, float g, float b, float a) {
+  bind();
   glDisable(GL_SCISSOR_TEST);
   glClearColor(r, g, b, a);
   glClearDepth(1.0);

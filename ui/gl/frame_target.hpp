@@ -18,6 +18,8 @@ class FrameTarget {
   void resize(int width, int height);
   // Binds the multisampled framebuffer, sets the viewport and clears to `rgba`.
   void begin(float r = 1, float g = 1, float b = 1, float a = 1);
+  // Binds the framebuffer views draw into and sets the viewport, keeping what it holds.
+  void bind();
   // Blits the multisampled buffer into the resolve texture.
   void resolve();
   // Reads the resolved texture back (call resolve() first), top row first.
@@ -27,6 +29,8 @@ class FrameTarget {
   int height() const { return height_; }
   int samples() const { return samples_; }
   unsigned texture() const { return resolve_texture_; }
+  // The framebuffer of the resolve texture (what a blit copies from).
+  unsigned framebuffer() const { return resolve_fbo_; }
 
  private:
   void create();

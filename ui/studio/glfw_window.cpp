@@ -23,6 +23,7 @@
 #include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
 #include "ui/studio/learner_set.hpp"
+#include "ui/studio/retained_frame.hpp"
 
 namespace es::studio {
 
@@ -162,6 +163,8 @@ int run_window(WindowOptions o) {
       App app(std::move(o.app));
       glfwSetWindowUserPointer(window, &app);
       FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); buffer swap
+      FrameStats shaded_stats;                    // percent of the pixels redrawn
+      RetainedFrame retained(o.full_redraw);
       using seconds = std::chrono::duration<double>;
       FramePacer pacer(o.max_fps, o.idle_fps, std::chrono::steady_clock::now());
       LearnerRate learner_rate;
@@ -178,11 +181,10 @@ int run_window(WindowOptions o) {
         const auto te = std::chrono::steady_clock::now();
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window, &fw, &fh);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        retained.draw(*ImGui::GetDrawData(), kWindowBackground);
+        retained.present(0);
         glViewport(0, 0, fw, fh);
-        glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        if (frame >= o.warmup_frames) shaded_stats.add(100.0 * retained.last_share());
         const bool last = o.quit_after_frames >= 0 && frame + 1 >= o.quit_after_frames;
         std::optional<std::filesystem::path> shot = app.take_window_screenshot_request();
         if (last && !o.screenshot.empty()) shot = o.screenshot;
@@ -228,7 +230,9 @@ int run_window(WindowOptions o) {
       if (o.report_frame_times) {
         std::cout << stats.report() << "\n  of which app.frame() (panels, pictures): median "
                   << build_stats.percentile(50) << " ms, p95 " << build_stats.percentile(95) << " ms; swap: median "
-                  << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95) << " ms\n"
+                  << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95)
+                  << " ms; pixels redrawn: median " << shaded_stats.percentile(50) << " %, p95 "
+                  << shaded_stats.percentile(95) << " %\n"
                   << learner_rate.report(app) << std::endl;
       }
       glfwSetWindowUserPointer(window, nullptr);

@@ -21,6 +21,9 @@ struct WindowOptions {
   // second keep 0.89x of the headless learner's iterations per second, 15 keep 0.84x, 20 only
   // 0.62x.
   int max_fps = 60, idle_fps = 10;
+  // Every frame drawn whole rather than only where it changed (retained_frame.hpp): the
+  // reference the frame-time benchmark compares with.
+  bool full_redraw = false;
   std::filesystem::path config_dir;  // for imgui.ini; empty: the user's config dir
   // Test hooks
   std::filesystem::path screenshot;  // whole window, written at the last frame (or on quit)

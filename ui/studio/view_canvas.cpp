@@ -60,6 +60,7 @@ void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h,
   } else if (w != target_->width() || h != target_->height()) {
     target_->resize(w, h);
   }
+  ++in_place_redraws_;
   target_->begin(1, 1, 1, 1);
   dd.draw(dl, w, h);
   target_->resolve();
@@ -67,8 +68,11 @@ void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h,
 }
 
 void ViewCanvas::take_finished() {
-  if (!pictures_) return;
+  // At most one picture a frame: the textures are used in turn, so a second take in one frame
+  // would overwrite the texture the last frame showed, under the name it showed it by.
+  if (!pictures_ || taken_frame_ == ImGui::GetFrameCount()) return;
   std::optional<PictureThread::Picture> p = pictures_->take(this);
+  if (p) taken_frame_ = ImGui::GetFrameCount();
   if (!p) return;
   thread_cost_ = p->seconds;
   // Two textures, used in turn: the upload never writes the texture the last frame showed (the

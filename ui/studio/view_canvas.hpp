@@ -3,6 +3,7 @@
 // shows changed (a new snapshot, a resize, an edit), then shown with ImGui::Image. Redrawing on
 // change rather than every frame keeps frame times low under llvmpipe.
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -60,6 +61,9 @@ class ViewCanvas {
   // ImGui::Image of the latest finished picture at its pixel size, or stretched to
   // `width` x `height` (a picture drawn before a resize, shown until the new one is done).
   void image(int width = 0, int height = 0);
+  // How many times, in this process, a canvas redrew its texture in place (no picture thread):
+  // a frame kept between frames (retained_frame.hpp) cannot see that in ImGui's draw lists.
+  static std::uint64_t in_place_redraws() { return in_place_redraws_.load(std::memory_order_relaxed); }
   // Whether a finished picture can be shown.
   bool ready() const { return target_ != nullptr || shown_.width > 0; }
   ui::Image read_pixels() const;
@@ -72,7 +76,9 @@ class ViewCanvas {
   void note_redraw(int& w, int& h, std::uint64_t view, std::uint64_t data, double now);
   void take_finished();
 
+  static inline std::atomic<std::uint64_t> in_place_redraws_{0};
   int samples_;
+  int taken_frame_ = -1;                     // ImGui's frame count at the last picture taken
   std::unique_ptr<ui::FrameTarget> target_;  // drawn here (no picture thread)
   PictureThread* pictures_ = nullptr;
   struct Uploaded {

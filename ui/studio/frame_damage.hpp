@@ -1,0 +1,65 @@
+#pragma once
+// Which pixels of the window a frame changes. Under llvmpipe every pixel ImGui draws is shaded
+// on the CPU: a whole 1280x720 frame took 13-14 ms of rasteriser time on this project's 2-core
+// machine (perf, the paused window with the mouse moving), and at 60 frames a second that was
+// most of a core taken from the learner. Most frames change a few small places: a number in the
+// status lines, a hovered button, a picture that arrived. FrameDamage compares a frame's draw
+// lists with the last frame's; RetainedFrame (retained_frame.hpp) then redraws only those
+// places into a framebuffer it keeps between frames.
+//
+// Why the rectangles are exact: a pixel's colour is the blend, in draw order, of the triangles
+// covering it, each clipped to its command's rectangle and sampling its texture. Within one
+// list the triangles (their three vertices, clip rectangle and texture) are compared as a
+// sequence: the common prefix and suffix are the same triangles in the same order, so a pixel
+// covered only by those (and by the other lists, unchanged) is unchanged. The differing middle
+// triangles, old and new, give the damage: their bounding boxes within their clip rectangles.
+// A texture rewritten under the same name is the one change the lists cannot show; whoever does
+// that calls invalidate().
+#include <imgui.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace es::studio {
+
+// Pixels [x0, x1) x [y0, y1) of the display, row 0 at the top (ImGui's coordinates).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool empty() const { return x1 <= x0 || y1 <= y0; }
+  std::int64_t area() const { return empty() ? 0 : std::int64_t{x1 - x0} * (y1 - y0); }
+  PixelRect united(const PixelRect& o) const;
+  PixelRect intersected(const PixelRect& o) const;
+  bool operator==(const PixelRect&) const = default;
+};
+
+class FrameDamage {
+ public:
+  // At most this many rectangles: more are merged (the pair whose union adds the fewest pixels).
+  static constexpr int kMaxRects = 6;
+  // The rectangles (disjoint or not, none empty) holding every pixel of `frame` that may differ
+  // from the last frame compared; the whole display on the first call, after invalidate(), when
+  // the display size or the list order changes (a window opened, closed or raised), or when a
+  // list holds a draw callback (it may draw anything).
+  std::vector<PixelRect> compare(const ImDrawData& frame);
+  void invalidate() { valid_ = false; }
+
+ private:
+  // One triangle as it is drawn: what two frames must share for its pixels to be the same.
+  struct Triangle {
+    ImDrawVert v[3];
+    ImVec4 clip;
+    ImTextureID texture;
+  };
+  struct List {
+    const ImDrawList* owner = nullptr;
+    std::vector<Triangle> triangles;
+  };
+  static bool flatten(const ImDrawList& list, std::vector<Triangle>& out);
+  void add(std::vector<PixelRect>& rects, const Triangle& t) const;
+
+  std::vector<List> last_;
+  int width_ = 0, height_ = 0;
+  bool valid_ = false;
+};
+
+}  // namespace es::studio
