@@ -519,6 +519,7 @@ void LearningSession::publish(std::shared_ptr<const IterationResult> last, std::
   s->feedback = std::make_shared<const FeedbackModel>(fb != feedback_.end() ? fb->second
                                                                             : FeedbackModel(learner_->outcome_space()));
   s->alpha = alpha_;
+  s->commands = commands_;
   {
     std::lock_guard lock(mutex_);
     current_ = std::move(s);
@@ -548,6 +549,7 @@ void LearningSession::run() {
     std::vector<std::string> messages = std::move(unreported_);
     unreported_.clear();
     const bool had_commands = !c.empty();
+    if (had_commands) ++commands_;
     apply(c, messages);
     if (c.reset) {
       last_.reset();

@@ -49,6 +49,9 @@ struct Snapshot {
   // weight alpha of its standardised utility in the rewards.
   std::shared_ptr<const FeedbackModel> feedback;
   double alpha = 0.0;
+  // Batches of commands the session had applied when it published this: a UI that shows
+  // snapshots at a lower rate than they come shows one that answers a command at once.
+  std::uint64_t commands = 0;
 };
 
 struct PendingCommands {
@@ -147,6 +150,7 @@ class LearningSession {
   std::shared_ptr<const Task> last_task_;          // the task last_'s rollouts ran on
   std::chrono::steady_clock::time_point traced_at_{};
   std::vector<std::string> unreported_;  // messages not yet in an iteration's snapshot
+  std::uint64_t commands_ = 0;           // batches applied (Snapshot::commands)
   double alpha_ = 0.0;
   std::thread thread_;
 };

@@ -48,3 +48,24 @@ TEST(RetainedFrame, EveryFrameDrawnWhereItChangedEqualsItDrawnWhole) {
   EXPECT_GT(partial, 5);
 }
 
+// The panels take new snapshots at most every live_redraw_interval (App::frame), so numbers do
+// not change in every frame; a snapshot answering a command is shown in the next frame.
+TEST(ShownSnapshots, TheyWaitForTheIntervalButNotForTheAnswerToACommand) {
+  AppOptions o = test_options("reacher", 20);
+  o.start_paused = false;
+  HeadlessApp h(std::move(o));
+  h.frame(2);
+  AppState& st = h.state();
+  st.live_redraw_interval = 1e9;  // from now on only a command's answer refreshes them
+  const auto shown = st.frame_snapshot;
+  const int at = st.learners.active_snapshot()->iteration;
+  ASSERT_TRUE(es::studio::testing::frames_until(h, [&] { return st.learners.active_snapshot()->iteration > at + 5; }));
+  EXPECT_EQ(st.frame_snapshot, shown);  // the learner went on; the panels kept theirs
+  st.learners.active().set_beta(123.0);
+  // Waits without frames: the next frame must be the one that shows it.
+  for (int i = 0; i < 3000 && st.learners.active().snapshot()->config.update.beta != 123.0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(st.learners.active().snapshot()->config.update.beta, 123.0);
+  h.frame();
+  EXPECT_EQ(st.frame_snapshot->config.update.beta, 123.0);
+}

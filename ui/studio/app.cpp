@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -78,7 +79,29 @@ App::~App() = default;
 
 void App::frame() {
   AppState& st = *st_;
-  std::shared_ptr<const Snapshot> previous = std::exchange(st.frame_snapshot, st.learners.active_snapshot());
+  // The panels take new snapshots at most as often as the pictures redraw for new data: a
+  // learner publishes hundreds a second, more than anyone reads, and the window redraws only
+  // what changed (retained_frame.hpp), so numbers that changed in every frame cost their lines
+  // in every frame. A learner added, removed, switched to or loaded is shown at once.
+  // So is the answer to a command (the user's own action: a confirmed ranking, a new beta).
+  std::shared_ptr<const Snapshot> previous;
+  std::vector<std::shared_ptr<const Snapshot>> latest;
+  for (int k = 0; k < st.learners.size(); ++k) latest.push_back(st.learners.view(k));
+  bool refresh =
+      !st.frame_snapshot || st.time - st.shown_at >= st.live_redraw_interval || st.shown.size() != latest.size();
+  for (std::size_t k = 0; k < latest.size() && !refresh; ++k) {
+    refresh =
+        st.shown_sessions[k] != &st.learners.at(static_cast<int>(k)) || st.shown[k]->commands != latest[k]->commands;
+  }
+  std::vector<std::shared_ptr<const Snapshot>> old_shown;  // freed on the picture thread too
+  if (refresh) {
+    old_shown = std::exchange(st.shown, std::move(latest));
+    st.shown_sessions.clear();
+    for (int k = 0; k < st.learners.size(); ++k) st.shown_sessions.push_back(&st.learners.at(k));
+    st.shown_at = st.time;
+  }
+  if (refresh || st.frame_snapshot != st.shown[st.learners.active_index()])
+    previous = std::exchange(st.frame_snapshot, st.shown[st.learners.active_index()]);
   // Each snapshot's messages (warnings, rejected commands) go to the log once.
   for (int k = 0; k < st.learners.size(); ++k) {
     const auto s = st.learners.at(k).snapshot();
@@ -115,6 +138,7 @@ void App::frame() {
   // Snapshots no longer shown are freed on the picture thread (PictureThread::release).
   std::vector<std::shared_ptr<const void>> retired = st.learners.take_retired();
   if (previous) retired.push_back(std::move(previous));
+  for (auto& o : old_shown) retired.push_back(std::move(o));
   if (st.pictures) st.pictures->release(std::move(retired));
 }
 
@@ -167,7 +191,20 @@ bool App::quit_requested() const {
   return st_->quit;
 }
 void App::set_frame_time(double ms) {
-  st_->frame_ms = ms;
+  // A mean shown twice a second: a number that changes in every frame cannot be read, and it
+  // would make its line part of every frame's redraw (retained_frame.hpp).
+  AppState& st = *st_;
+  st.frame_ms_sum += ms;
+  ++st.frame_ms_count;
+  if (st.time - st.frame_ms_at >= 0.5) {
+    st.frame_ms = st.frame_ms_sum / st.frame_ms_count;
+    st.frame_ms_sum = 0.0;
+    st.frame_ms_count = 0;
+    st.frame_ms_at = st.time;
+    st.redraw_ms[0] = 1e3 * std::max(st.scene.cost(), st.scene_3d.cost());
+    st.redraw_ms[1] = 1e3 * st.outcomes.cost();
+    st.redraw_ms[2] = 1e3 * st.curves.cost();
+  }
 }
 void App::set_idle(bool idle) {
   st_->idle = idle;

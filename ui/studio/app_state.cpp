@@ -25,6 +25,12 @@ AppState::AppState(ExperimentConfig config, bool start_paused, AppSettings s,
   if (settings.rate_cap > 0) learners.set_rate_limit(settings.rate_cap);
 }
 
+std::shared_ptr<const Snapshot> AppState::shown_snapshot(int k) {
+  const auto i = static_cast<std::size_t>(k);
+  if (i < shown.size() && shown_sessions[i] == &learners.at(k)) return shown[i];
+  return learners.view(k);
+}
+
 void AppState::message(std::string text, bool error) {
   // The log also goes to stderr so scripted runs (e2e test, bench) leave a trace.
   std::cerr << (error ? "error: " : "") << text << "\n";

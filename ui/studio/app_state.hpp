@@ -78,7 +78,15 @@ struct AppState {
   double time = 0.0;  // seconds of UI time (sum of ImGui's DeltaTime)
   // At most one picture per frame is redrawn for new data, so costs do not pile up in one frame.
   bool data_redraw_done = false;
-  std::shared_ptr<const Snapshot> frame_snapshot;  // the active learner's, taken once per frame
+  // The snapshots the panels show, one per learner, taken together at most every
+  // live_redraw_interval (App::frame); frame_snapshot is the active learner's.
+  std::shared_ptr<const Snapshot> frame_snapshot;
+  std::vector<std::shared_ptr<const Snapshot>> shown;
+  std::vector<const LearningSession*> shown_sessions;  // whose each one is
+  double shown_at = 0.0;
+  // Learner k's shown snapshot; its latest view if it is not the learner shown last (added,
+  // removed or replaced since, in this frame).
+  std::shared_ptr<const Snapshot> shown_snapshot(int k);
 
   // Scene interaction
   ReacherEditor editor;
@@ -117,7 +125,10 @@ struct AppState {
   std::deque<LogLine> log;
   std::map<const LearningSession*, const Snapshot*> seen;  // snapshots whose messages are logged
   std::map<std::string, WidgetRect> widgets;               // last frame's rectangles, for tests
-  double frame_ms = 0.0;
+  // The status line's frame time: the mean of the frames of the last half second (App::set_frame_time).
+  double frame_ms = 0.0, frame_ms_sum = 0.0, frame_ms_at = 0.0;
+  double redraw_ms[3] = {};  // scene, outcomes, plots: their last redraw's cost, taken with frame_ms
+  int frame_ms_count = 0;
   bool quit = false;
 
   Requested& requested_for(const LearningSession& s) { return requested[&s]; }

@@ -172,7 +172,7 @@ void compare_section(AppState& st) {
   static float add_beta = 1000.0f;
   for (int i = 0; i < st.learners.size(); ++i) {
     ImGui::PushID(i);
-    const auto snap = st.learners.view(i);
+    const auto snap = st.shown_snapshot(i);
     ImGui::ColorButton("##c", to_imgui(st.learners.color(i)), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
     ImGui::SameLine();
     const std::string label = LearnerSet::label(snap->config) + "  (it " + std::to_string(snap->iteration) + ")";
@@ -266,9 +266,8 @@ void draw_controls_panel(AppState& st) {
   if (st.settings.show_frame_stats) {
     // Last redraw cost of each picture: where frame time goes under a software renderer.
     ImGui::TextDisabled("frame %.1f ms", st.frame_ms);
-    ImGui::TextDisabled("redraws: scene %.1f, outcomes %.1f, plots %.1f ms",
-                        1e3 * std::max(st.scene.cost(), st.scene_3d.cost()), 1e3 * st.outcomes.cost(),
-                        1e3 * st.curves.cost());
+    ImGui::TextDisabled("redraws: scene %.1f, outcomes %.1f, plots %.1f ms", st.redraw_ms[0], st.redraw_ms[1],
+                        st.redraw_ms[2]);
   }
   log_section(st);
   ImGui::End();

@@ -129,14 +129,14 @@ void draw_outcome_panel(AppState& st) {
   const ui::Camera2D click_camera = ui::OutcomeView::default_camera(d, panel);
   Key data;
   data.add(&s).add(fb.get());
-  for (int k = 0; k < st.learners.size(); ++k) data.add(st.learners.view(k).get());
+  for (int k = 0; k < st.learners.size(); ++k) data.add(st.shown_snapshot(k).get());
   // Finished pictures first; then at most one build in flight.
   if (st.outcomes_job.finish(st.outcomes, *st.debug_draw, st.time)) st.data_redraw_done = true;
   if (!st.outcomes_job.busy() && st.outcomes.due(view, data.value(), w, h, st.time, st.data_redraw_interval())) {
     std::vector<Others> others;
     if (st.settings.show_compare_outcomes && two_d) {
       for (int k = 0; k < st.learners.size(); ++k) {
-        const auto o = st.learners.view(k);
+        const auto o = st.shown_snapshot(k);
         if (k == st.learners.active_index() || !o->last || o->last->outcomes.cols() != 2) continue;
         others.push_back({o->last->outcomes, st.learners.color(k)});
       }

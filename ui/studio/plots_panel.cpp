@@ -16,7 +16,7 @@ void curves_tab(AppState& st) {
   std::vector<std::shared_ptr<const Snapshot>> snaps;
   Key key;
   for (int k = 0; k < st.learners.size(); ++k) {
-    snaps.push_back(st.learners.view(k));
+    snaps.push_back(st.shown_snapshot(k));
     key.add(snaps.back().get());
   }
   const ImVec2 avail = ImGui::GetContentRegionAvail();
