@@ -7,17 +7,22 @@
 #                 60 Hz (xdotool), frames at most 60 a second;
 #   idle          the pacing as shipped while nobody touches the window (10 frames a second).
 # For each: the median and 95th percentile of the whole frame (event polling to buffer swap, no
-# wait for the next frame; the first 30 frames are warm-up) and of app.frame() alone (the
-# panels and pictures). Then the learner's rate with the window open, idle and interactive,
+# wait for the next frame; the first 30 frames are warm-up), of app.frame() alone (the panels
+# and pictures) and the share of the pixels redrawn (the window redraws only what changed and
+# presents nothing for a frame that changed nothing; ui/studio/retained_frame.hpp). At the
+# interactive pace also the learning window drawn whole in every frame (--full-redraw), the
+# reference of that change. Then the learner's rate with the window open, idle and interactive,
 # against the same learner headless (`empowered run`, as many threads, the same iterations from
 # the start).
 #   gui_bench.sh EMPOWERED_BINARY [FRAMES] [--json FILE]
 # --json writes every figure under a stable name: gui.frame_ms.p95.<task>[_paused],
 # gui.frame_ms.median.<task>[_paused], gui.app_frame_ms.p95.<task>[_paused],
-# gui.app_frame_ms.median.<task>[_paused] and gui.p95_ratio_to_paused.<task> (unpaced); the same
-# under gui.interactive.* and gui.idle.*; gui.learner_rate.<task> (idle window),
+# gui.app_frame_ms.median.<task>[_paused], gui.redrawn_percent.median.<task>[_paused],
+# gui.p95_ratio_to_paused.<task> and gui.p95_ratio_to_paused_idle.<task> (unpaced); the same
+# under gui.interactive.* (with _full_redraw figures and p95_ratio_to_full_redraw) and gui.idle.*;
+# gui.learner_rate.<task> (idle window),
 # gui.interactive.learner_rate.<task>, gui.learner_rate.<task>_headless (iterations per second)
-# and gui.learner_rate_ratio.<task>, gui.interactive.learner_rate_ratio.<task>.
+# and gui.learner_rate_ratio.<task>, gui.interactive.learner_rate_ratio.<task>[_full_redraw].
 set -euo pipefail
 bin="$1"
 frames="${2:-600}"
@@ -42,6 +47,7 @@ for i in $(seq 2400); do mouse_chain+=(mousemove $((500 + (i % 2) * 7)) $((200 +
 window() {
   local pace=$1 mode=$2 n=$3 flags=() mouse=""
   [ "$mode" = paused ] && flags+=(--paused)
+  [ "$mode" = full ] && flags+=(--full-redraw)
   [ "$pace" = unpaced ] && flags+=(--no-vsync)
   if [ "$pace" = interactive ]; then
     (sleep 0.3; exec xdotool "${mouse_chain[@]}") >/dev/null 2>&1 &
@@ -58,10 +64,17 @@ for task in reacher table-tennis puck; do
   for pace in unpaced interactive idle; do
     n=$frames
     [ "$pace" = idle ] && n=130
-    for mode in learning paused; do
+    modes="learning paused"
+    [ "$pace" = interactive ] && modes="learning paused full"
+    for mode in $modes; do
       report=$(window "$pace" "$mode" "$n")
       printf '%-13s %-11s %-8s %s\n' "$task" "$pace" "$mode" "$(echo "$report" | sed -E 's/ learner:.*//')"
       echo "$task $pace $mode $report" >> "$out/figures.txt"
+      if [ "$mode" = full ]; then
+        read -r rate last threads < <(echo "$report" | learner_of)
+        echo "$task interactive_full rate $rate $last $threads" >> "$out/figures.txt"
+        full_rate=$rate
+      fi
       if [ "$mode" = learning ] && [ "$pace" != unpaced ]; then
         read -r rate last threads < <(echo "$report" | learner_of)
         echo "$task $pace rate $rate $last $threads" >> "$out/figures.txt"
@@ -76,8 +89,8 @@ for task in reacher table-tennis puck; do
   "$bin" run --task "$task" --trials 1 --iterations "$idle_last" --threads "$idle_threads" --out "$out/headless" >/dev/null
   headless_rate=$(python3 -c "import json,sys; print($idle_last / json.load(open(sys.argv[1]))['wall_seconds'])" \
                     "$out/headless/summary.json")
-  printf '%-13s learner  window idle %.2f, interactive %.2f / headless %.2f iterations per second (%s threads)\n' \
-    "$task" "$idle_rate" "$interactive_rate" "$headless_rate" "$idle_threads"
+  printf '%-13s learner  window idle %.2f, interactive %.2f (drawn whole %.2f) / headless %.2f iterations per second (%s threads)\n' \
+    "$task" "$idle_rate" "$interactive_rate" "$full_rate" "$headless_rate" "$idle_threads"
   echo "$task headless rate $headless_rate" >> "$out/figures.txt"
 done
 if [ -n "$json" ]; then
@@ -95,23 +108,35 @@ for line in open(sys.argv[1]):
     if mode == "rate":
         rates.append((task, pace, float(report.split()[0])))
         continue
-    suffix = "" if mode == "learning" else "_paused"
+    suffix = {"learning": "", "paused": "_paused", "full": "_full_redraw"}[mode]
     whole = re.search(r"median ([\d.]+) ms\s+p95 ([\d.]+) ms", report)
     frame = re.search(r"app\.frame\(\) \(panels, pictures\): median ([\d.]+) ms, p95 ([\d.]+) ms", report)
-    if not whole or not frame:
+    redrawn = re.search(r"pixels redrawn: median ([\d.e+-]+) %, p95 ([\d.e+-]+) %", report)
+    if not whole or not frame or not redrawn:
         sys.exit("gui_bench: no frame times for %s (%s, %s): %r" % (task, pace, mode, report))
     p = prefix[pace]
     figures[p + "frame_ms.median." + task + suffix] = float(whole.group(1))
     figures[p + "frame_ms.p95." + task + suffix] = float(whole.group(2))
     figures[p + "app_frame_ms.median." + task + suffix] = float(frame.group(1))
     figures[p + "app_frame_ms.p95." + task + suffix] = float(frame.group(2))
+    figures[p + "redrawn_percent.median." + task + suffix] = float(redrawn.group(1))
     if mode == "paused":
         figures[p + "p95_ratio_to_paused." + task] = (figures[p + "frame_ms.p95." + task] /
                                                      figures[p + "frame_ms.p95." + task + "_paused"])
+    if mode == "full":
+        figures[p + "p95_ratio_to_full_redraw." + task] = (figures[p + "frame_ms.p95." + task] /
+                                                          figures[p + "frame_ms.p95." + task + "_full_redraw"])
+# The aim as the issue words it: every pace's learning window against the paused idle window.
+for key in list(figures):
+    m = re.match(r"(gui\.(?:interactive\.|idle\.)?)frame_ms\.p95\.([\w-]+)$", key)
+    if m and "gui.idle.frame_ms.p95." + m.group(2) + "_paused" in figures:
+        figures[m.group(1) + "p95_ratio_to_paused_idle." + m.group(2)] = (
+            figures[key] / figures["gui.idle.frame_ms.p95." + m.group(2) + "_paused"])
 for task, pace, rate in rates:
     p = "gui." if pace == "idle" else "gui.interactive."
-    figures[p + "learner_rate." + task] = rate
-    figures[p + "learner_rate_ratio." + task] = rate / headless[task]
+    suffix = "_full_redraw" if pace == "interactive_full" else ""
+    figures[p + "learner_rate." + task + suffix] = rate
+    figures[p + "learner_rate_ratio." + task + suffix] = rate / headless[task]
 for task, rate in headless.items():
     figures["gui.learner_rate." + task + "_headless"] = rate
 path = sys.argv[2]

@@ -91,7 +91,8 @@ void FrameDamage::add(std::vector<PixelRect>& rects, const Triangle& t) const {
 std::vector<PixelRect> FrameDamage::compare(const ImDrawData& frame) {
   const int w = static_cast<int>(frame.DisplaySize.x), h = static_cast<int>(frame.DisplaySize.y);
   const PixelRect all{0, 0, w, h};
-  std::vector<List> now(static_cast<std::size_t>(std::max(frame.CmdListsCount, 0)));
+  std::vector<List>& now = next_;  // last frame but one's buffers, reused (no allocation per frame)
+  now.resize(static_cast<std::size_t>(std::max(frame.CmdListsCount, 0)));
   bool whole = !valid_ || w != width_ || h != height_ || frame.DisplayPos.x != 0 || frame.DisplayPos.y != 0 ||
                frame.FramebufferScale.x != 1 || frame.FramebufferScale.y != 1 || now.size() != last_.size();
   for (std::size_t i = 0; i < now.size(); ++i) {
@@ -129,7 +130,7 @@ std::vector<PixelRect> FrameDamage::compare(const ImDrawData& frame) {
   } else if (!all.empty()) {
     rects.push_back(all);
   }
-  last_ = std::move(now);
+  std::swap(last_, next_);
   valid_ = true;
   return rects;
 }

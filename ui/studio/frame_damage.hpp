@@ -57,7 +57,7 @@ class FrameDamage {
   static bool flatten(const ImDrawList& list, std::vector<Triangle>& out);
   void add(std::vector<PixelRect>& rects, const Triangle& t) const;
 
-  std::vector<List> last_;
+  std::vector<List> last_, next_;
   int width_ = 0, height_ = 0;
   bool valid_ = false;
 };

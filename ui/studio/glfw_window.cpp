@@ -31,8 +31,19 @@ namespace {
 
 // Keys that are the window's business rather than a widget's: F12 screenshot, Ctrl+Q quit.
 // Installed before ImGui's backend, which chains to it after updating ImGui's own state.
+// What the window's callbacks reach (its user pointer).
+struct WindowHooks {
+  App* app;
+  bool exposed = true;  // the window system lost the window's pixels: present the kept frame
+};
+
+void refresh_callback(GLFWwindow* window) {
+  if (auto* hooks = static_cast<WindowHooks*>(glfwGetWindowUserPointer(window))) hooks->exposed = true;
+}
+
 void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
-  auto* app = static_cast<App*>(glfwGetWindowUserPointer(window));
+  auto* hooks = static_cast<WindowHooks*>(glfwGetWindowUserPointer(window));
+  App* app = hooks ? hooks->app : nullptr;
   if (!app || action != GLFW_PRESS) return;
   if (key == GLFW_KEY_F12) app->request_window_screenshot();
   if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) app->request_quit();
@@ -161,8 +172,10 @@ int run_window(WindowOptions o) {
     }
     {
       App app(std::move(o.app));
-      glfwSetWindowUserPointer(window, &app);
-      FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); buffer swap
+      WindowHooks hooks{&app};
+      glfwSetWindowUserPointer(window, &hooks);
+      glfwSetWindowRefreshCallback(window, refresh_callback);
+      FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); present and swap
       FrameStats shaded_stats;                    // percent of the pixels redrawn
       RetainedFrame retained(o.full_redraw);
       using seconds = std::chrono::duration<double>;
@@ -181,13 +194,21 @@ int run_window(WindowOptions o) {
         const auto te = std::chrono::steady_clock::now();
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window, &fw, &fh);
-        retained.draw(*ImGui::GetDrawData(), kWindowBackground);
-        retained.present(0);
-        glViewport(0, 0, fw, fh);
+        const bool drew = retained.draw(*ImGui::GetDrawData(), kWindowBackground);
         if (frame >= o.warmup_frames) shaded_stats.add(100.0 * retained.last_share());
         const bool last = o.quit_after_frames >= 0 && frame + 1 >= o.quit_after_frames;
         std::optional<std::filesystem::path> shot = app.take_window_screenshot_request();
         if (last && !o.screenshot.empty()) shot = o.screenshot;
+        // A frame that changed nothing is not presented: the window still shows the last one (a
+        // copy of the kept frame costs 1.5 ms of rasteriser time at 1280x720). The window system
+        // says when it lost the window's pixels (the refresh callback: exposed, resized).
+        const bool present = drew || hooks.exposed || shot;
+        hooks.exposed = false;
+        const auto ts = std::chrono::steady_clock::now();
+        if (present) {
+          retained.present(0);
+          glViewport(0, 0, fw, fh);
+        }
         if (shot) {
           try {
             ui::write_png(*shot, read_back_buffer(fw, fh));
@@ -197,8 +218,7 @@ int run_window(WindowOptions o) {
             if (last) status = 1;
           }
         }
-        const auto ts = std::chrono::steady_clock::now();
-        glfwSwapBuffers(window);
+        if (present) glfwSwapBuffers(window);
         app.after_swap();
         const auto t1 = std::chrono::steady_clock::now();
         using ms_d = std::chrono::duration<double, std::milli>;
@@ -229,7 +249,7 @@ int run_window(WindowOptions o) {
       }
       if (o.report_frame_times) {
         std::cout << stats.report() << "\n  of which app.frame() (panels, pictures): median "
-                  << build_stats.percentile(50) << " ms, p95 " << build_stats.percentile(95) << " ms; swap: median "
+                  << build_stats.percentile(50) << " ms, p95 " << build_stats.percentile(95) << " ms; present: median "
                   << swap_stats.percentile(50) << " ms, p95 " << swap_stats.percentile(95)
                   << " ms; pixels redrawn: median " << shaded_stats.percentile(50) << " %, p95 "
                   << shaded_stats.percentile(95) << " %\n"

@@ -9,10 +9,10 @@
 
 namespace es::studio {
 
-void RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
+bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   const int w = static_cast<int>(frame.DisplaySize.x * frame.FramebufferScale.x);
   const int h = static_cast<int>(frame.DisplaySize.y * frame.FramebufferScale.y);
-  if (w <= 0 || h <= 0) return;  // minimised
+  if (w <= 0 || h <= 0) return false;  // minimised
   if (!kept_) {
     kept_ = std::make_unique<ui::FrameTarget>(w, h, 1);
     damage_.invalidate();
@@ -26,7 +26,7 @@ void RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   std::int64_t shaded = 0;
   for (const PixelRect& r : rects) shaded += r.area();
   last_share_ = static_cast<double>(shaded) / (std::int64_t{w} * h);
-  if (rects.empty()) return;
+  if (rects.empty()) return false;
 
   clips_.clear();
   for (int l = 0; l < frame.CmdListsCount; ++l) {
@@ -59,6 +59,7 @@ void RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
     for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) c.ClipRect = clips_[k++];
   }
   glDisable(GL_SCISSOR_TEST);
+  return true;
 }
 
 void RetainedFrame::present(unsigned target) const {

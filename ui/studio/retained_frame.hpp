@@ -25,8 +25,8 @@ class RetainedFrame {
   explicit RetainedFrame(bool redraw_all = false) : redraw_all_(redraw_all) {}
   // Draws `frame` (ImGui::GetDrawData() after ImGui::Render()) into the kept framebuffer: each
   // damaged rectangle cleared to `clear`, then the commands that reach into it, clipped to it.
-  // Needs a current GL context and ImGui's OpenGL3 backend initialised.
-  void draw(ImDrawData& frame, const ImVec4& clear);
+  // Needs a current GL context and ImGui's OpenGL3 backend initialised. False if nothing changed.
+  bool draw(ImDrawData& frame, const ImVec4& clear);
   // Copies the kept frame into framebuffer `target` (0: the window's back buffer), which is
   // left bound.
   void present(unsigned target) const;
