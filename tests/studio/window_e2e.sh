@@ -120,4 +120,30 @@ fi
 # 3.5 s, idle 130; PictureThread.ASubmitAloneDoesNotWakeItAWakeDoes tests when it is woken.)
 drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/app.log")
 [ "${drawn:-0}" -ge 1 ] || { echo "the picture thread drew no picture:"; cat "$out/app.log"; exit 1; }
-echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), $drawn pictures, exit 0"
+# A paused window nobody touches redraws nothing and presents nothing (retained_frame.hpp); what
+# the X server shows is still the window's frame: the window captured from the server mid-run
+# against the app's own screenshot of its last frame (the same picture but for the status
+# line's frame time, redrawn twice a second).
+XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 100 \
+  --frame-times --screenshot "$out/paused.png" >"$out/paused.log" 2>&1 &
+app=$!
+wid=""
+for _ in $(seq 100); do
+  wid=$(xdotool search --name "Empowered Skills Studio" 2>/dev/null | head -n1 || true)
+  [ -n "$wid" ] && break
+  sleep 0.1
+done
+[ -n "$wid" ] || { echo "no paused window appeared"; cat "$out/paused.log"; exit 1; }
+sleep 3  # (the first second at 60 frames a second: the window's own events wake it; then 10)
+# (The screen is the window's size and there is no window manager: the window is the screen.
+# -screen: read the screen's pixels, the windows' contents with them.)
+timeout 20 import -screen -window root "$out/server.png" 2>/dev/null || { echo "could not capture the screen"; exit 1; }
+wait "$app" || { echo "the paused app failed"; cat "$out/paused.log"; exit 1; }
+app=""
+redrawn=$(sed -nE 's/.*pixels redrawn: median ([0-9.e+-]+) %.*/\1/p' "$out/paused.log")
+[ "$redrawn" = "0" ] || { echo "the paused window redrew ${redrawn:-?} % of its pixels (median), not 0:"; cat "$out/paused.log"; exit 1; }
+differ=$(compare -metric AE -fuzz 2% "$out/server.png" "$out/paused.png" null: 2>&1 || true)
+[[ "$differ" =~ ^[0-9]+$ ]] || { echo "could not compare the window with the screenshot: $differ"; exit 1; }
+[ "$differ" -le 9216 ] || { echo "the X server shows another picture than the app drew: $differ pixels differ (1 % is 9216)"; exit 1; }
+echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), $drawn pictures, exit 0;" \
+  "paused: nothing redrawn, the server's window within $differ pixels of the app's frame"
