@@ -11,7 +11,8 @@
 # and pictures) and the share of the pixels redrawn (the window redraws only what changed and
 # presents nothing for a frame that changed nothing; ui/studio/retained_frame.hpp). At the
 # interactive pace also the learning window drawn whole in every frame (--full-redraw), the
-# reference of that change. Then the learner's rate with the window open, idle and interactive,
+# reference of that change, and at the idle pace the paused window drawn whole (the paused window
+# the issue's aim was set against: before this change every frame was drawn whole). Then the learner's rate with the window open, idle and interactive,
 # against the same learner headless (`empowered run`, as many threads, the same iterations from
 # the start).
 #   gui_bench.sh EMPOWERED_BINARY [FRAMES] [--json FILE]
@@ -19,7 +20,8 @@
 # gui.frame_ms.median.<task>[_paused], gui.app_frame_ms.p95.<task>[_paused],
 # gui.app_frame_ms.median.<task>[_paused], gui.redrawn_percent.median.<task>[_paused],
 # gui.p95_ratio_to_paused.<task> and gui.p95_ratio_to_paused_idle.<task> (unpaced); the same
-# under gui.interactive.* (with _full_redraw figures and p95_ratio_to_full_redraw) and gui.idle.*;
+# under gui.interactive.* (with _full_redraw figures and p95_ratio_to_full_redraw) and gui.idle.*
+# (with _paused_full_redraw figures and p95_ratio_to_paused_full_redraw);
 # gui.learner_rate.<task> (idle window),
 # gui.interactive.learner_rate.<task>, gui.learner_rate.<task>_headless (iterations per second)
 # and gui.learner_rate_ratio.<task>, gui.interactive.learner_rate_ratio.<task>[_full_redraw].
@@ -48,6 +50,7 @@ window() {
   local pace=$1 mode=$2 n=$3 flags=() mouse=""
   [ "$mode" = paused ] && flags+=(--paused)
   [ "$mode" = full ] && flags+=(--full-redraw)
+  [ "$mode" = paused_full ] && flags+=(--paused --full-redraw)
   [ "$pace" = unpaced ] && flags+=(--no-vsync)
   if [ "$pace" = interactive ]; then
     (sleep 0.3; exec xdotool "${mouse_chain[@]}") >/dev/null 2>&1 &
@@ -66,6 +69,7 @@ for task in reacher table-tennis puck; do
     [ "$pace" = idle ] && n=130
     modes="learning paused"
     [ "$pace" = interactive ] && modes="learning paused full"
+    [ "$pace" = idle ] && modes="learning paused paused_full"
     for mode in $modes; do
       report=$(window "$pace" "$mode" "$n")
       printf '%-13s %-11s %-8s %s\n' "$task" "$pace" "$mode" "$(echo "$report" | sed -E 's/ learner:.*//')"
@@ -108,7 +112,7 @@ for line in open(sys.argv[1]):
     if mode == "rate":
         rates.append((task, pace, float(report.split()[0])))
         continue
-    suffix = {"learning": "", "paused": "_paused", "full": "_full_redraw"}[mode]
+    suffix = {"learning": "", "paused": "_paused", "full": "_full_redraw", "paused_full": "_paused_full_redraw"}[mode]
     whole = re.search(r"median ([\d.]+) ms\s+p95 ([\d.]+) ms", report)
     frame = re.search(r"app\.frame\(\) \(panels, pictures\): median ([\d.]+) ms, p95 ([\d.]+) ms", report)
     redrawn = re.search(r"pixels redrawn: median ([\d.e+-]+) %, p95 ([\d.e+-]+) %", report)
@@ -123,6 +127,9 @@ for line in open(sys.argv[1]):
     if mode == "paused":
         figures[p + "p95_ratio_to_paused." + task] = (figures[p + "frame_ms.p95." + task] /
                                                      figures[p + "frame_ms.p95." + task + "_paused"])
+    if mode == "paused_full":
+        figures[p + "p95_ratio_to_paused_full_redraw." + task] = (
+            figures[p + "frame_ms.p95." + task] / figures[p + "frame_ms.p95." + task + "_paused_full_redraw"])
     if mode == "full":
         figures[p + "p95_ratio_to_full_redraw." + task] = (figures[p + "frame_ms.p95." + task] /
                                                           figures[p + "frame_ms.p95." + task + "_full_redraw"])
