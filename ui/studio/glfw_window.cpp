@@ -29,8 +29,6 @@ namespace es::studio {
 
 namespace {
 
-// Keys that are the window's business rather than a widget's: F12 screenshot, Ctrl+Q quit.
-// Installed before ImGui's backend, which chains to it after updating ImGui's own state.
 // What the window's callbacks reach (its user pointer).
 struct WindowHooks {
   App* app;
@@ -41,6 +39,8 @@ void refresh_callback(GLFWwindow* window) {
   if (auto* hooks = static_cast<WindowHooks*>(glfwGetWindowUserPointer(window))) hooks->exposed = true;
 }
 
+// Keys that are the window's business rather than a widget's: F12 screenshot, Ctrl+Q quit.
+// Installed before ImGui's backend, which chains to it after updating ImGui's own state.
 void key_callback(GLFWwindow* window, int key, int, int action, int mods) {
   auto* hooks = static_cast<WindowHooks*>(glfwGetWindowUserPointer(window));
   App* app = hooks ? hooks->app : nullptr;
