@@ -50,19 +50,25 @@ done
 [ -n "$display" ] || { echo "no X display could be started ($tries tried)"; exit 1; }
 export DISPLAY="$display"
 
+# wait_for_window LOG: sets wid to the app's window (up to 20 s); fails if the app ($app) exits
+# first, with its log.
+wait_for_window() {
+  wid=""
+  for _ in $(seq 100); do
+    wid=$(xdotool search --name "Empowered Skills Studio" 2>/dev/null | head -n1 || true)
+    [ -n "$wid" ] && return 0
+    kill -0 "$app" 2>/dev/null || { echo "app exited early:"; cat "$1"; exit 1; }
+    sleep 0.2
+  done
+  echo "no window appeared"; cat "$1"; exit 1
+}
+
 XDG_CONFIG_HOME="$out/config" "$bin" gui --samples 20 --output-dir "$out/shots" --quit-after-frames 100000 --frame-times \
   >"$out/app.log" 2>&1 &
 app=$!
 
 # Wait for the window, then send input.
-wid=""
-for _ in $(seq 100); do
-  wid=$(xdotool search --name "Empowered Skills Studio" 2>/dev/null | head -n1 || true)
-  [ -n "$wid" ] && break
-  kill -0 "$app" 2>/dev/null || { echo "app exited early:"; cat "$out/app.log"; exit 1; }
-  sleep 0.2
-done
-[ -n "$wid" ] || { echo "no window appeared"; cat "$out/app.log"; exit 1; }
+wait_for_window "$out/app.log"
 sleep 2  # a few frames with learning running
 # Without a window manager focus is not given to new windows: focus it, then send real (XTEST)
 # key presses; retried because the first events can arrive before GLFW maps the window.
@@ -127,13 +133,7 @@ drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/a
 XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 100 \
   --frame-times --screenshot "$out/paused.png" >"$out/paused.log" 2>&1 &
 app=$!
-wid=""
-for _ in $(seq 100); do
-  wid=$(xdotool search --name "Empowered Skills Studio" 2>/dev/null | head -n1 || true)
-  [ -n "$wid" ] && break
-  sleep 0.1
-done
-[ -n "$wid" ] || { echo "no paused window appeared"; cat "$out/paused.log"; exit 1; }
+wait_for_window "$out/paused.log"
 sleep 3  # (the first second at 60 frames a second: the window's own events wake it; then 10)
 # (The screen is the window's size and there is no window manager: the window is the screen.
 # -screen: read the screen's pixels, the windows' contents with them.)

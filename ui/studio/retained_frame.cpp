@@ -9,6 +9,17 @@
 
 namespace es::studio {
 
+namespace {
+
+template <class F>
+void each_command(ImDrawData& frame, F&& f) {
+  for (int l = 0; l < frame.CmdListsCount; ++l) {
+    for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) f(c);
+  }
+}
+
+}  // namespace
+
 bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   const int w = static_cast<int>(frame.DisplaySize.x * frame.FramebufferScale.x);
   const int h = static_cast<int>(frame.DisplaySize.y * frame.FramebufferScale.y);
@@ -29,35 +40,29 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   if (rects.empty()) return false;
 
   clips_.clear();
-  for (int l = 0; l < frame.CmdListsCount; ++l) {
-    for (const ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) clips_.push_back(c.ClipRect);
-  }
+  each_command(frame, [&](const ImDrawCmd& c) { clips_.push_back(c.ClipRect); });
+  // FrameDamage's rectangles are in display pixels; under a framebuffer scale other than 1 it
+  // reports the whole display, which is the whole framebuffer. GL's rows count from the bottom.
+  const bool scaled = frame.FramebufferScale.x != 1 || frame.FramebufferScale.y != 1;
   kept_->bind();
   glClearColor(clear.x, clear.y, clear.z, clear.w);
   glEnable(GL_SCISSOR_TEST);
   for (const PixelRect& r : rects) {
-    // FrameDamage's rectangles are in display pixels; under a framebuffer scale other than 1 it
-    // reports the whole display, which is the whole framebuffer. GL's rows count from the bottom.
-    const bool scaled = frame.FramebufferScale.x != 1 || frame.FramebufferScale.y != 1;
     const PixelRect px = scaled ? PixelRect{0, 0, w, h} : r.intersected({0, 0, w, h});
     glScissor(px.x0, h - px.y1, px.x1 - px.x0, px.y1 - px.y0);
     glClear(GL_COLOR_BUFFER_BIT);
     std::size_t k = 0;
-    for (int l = 0; l < frame.CmdListsCount; ++l) {
-      for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) {
-        const ImVec4& own = clips_[k++];
-        // An empty rectangle is skipped by the backend (no draw call at all).
-        c.ClipRect = ImVec4(std::max(own.x, static_cast<float>(r.x0)), std::max(own.y, static_cast<float>(r.y0)),
-                            std::min(own.z, static_cast<float>(r.x1)), std::min(own.w, static_cast<float>(r.y1)));
-      }
-    }
+    each_command(frame, [&](ImDrawCmd& c) {
+      const ImVec4& own = clips_[k++];
+      // An empty rectangle is skipped by the backend (no draw call at all).
+      c.ClipRect = ImVec4(std::max(own.x, static_cast<float>(r.x0)), std::max(own.y, static_cast<float>(r.y0)),
+                          std::min(own.z, static_cast<float>(r.x1)), std::min(own.w, static_cast<float>(r.y1)));
+    });
     ImGui_ImplOpenGL3_RenderDrawData(&frame);
     glEnable(GL_SCISSOR_TEST);  // the backend restores the state it found (set above)
   }
   std::size_t k = 0;
-  for (int l = 0; l < frame.CmdListsCount; ++l) {
-    for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) c.ClipRect = clips_[k++];
-  }
+  each_command(frame, [&](ImDrawCmd& c) { c.ClipRect = clips_[k++]; });
   glDisable(GL_SCISSOR_TEST);
   return true;
 }

@@ -30,12 +30,9 @@ class RetainedFrame {
   // Copies the kept frame into framebuffer `target` (0: the window's back buffer), which is
   // left bound.
   void present(unsigned target) const;
-  // The next frame is drawn whole: a texture it shows was rewritten under the same name. (A
-  // canvas's in-place redraws, ViewCanvas::in_place_redraws(), are seen without this.)
-  void invalidate() { damage_.invalidate(); }
-  // The share of the frame's pixels the last draw() shaded (1 for a whole frame).
+  // The share of the frame's pixels the last draw() shaded (1 for a whole frame). A frame after
+  // a canvas redrew its texture in place (ViewCanvas::in_place_redraws) is drawn whole.
   double last_share() const { return last_share_; }
-  const ui::FrameTarget* kept() const { return kept_.get(); }
 
  private:
   bool redraw_all_;

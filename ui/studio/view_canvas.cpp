@@ -72,8 +72,8 @@ void ViewCanvas::take_finished() {
   // would overwrite the texture the last frame showed, under the name it showed it by.
   if (!pictures_ || taken_frame_ == ImGui::GetFrameCount()) return;
   std::optional<PictureThread::Picture> p = pictures_->take(this);
-  if (p) taken_frame_ = ImGui::GetFrameCount();
   if (!p) return;
+  taken_frame_ = ImGui::GetFrameCount();
   thread_cost_ = p->seconds;
   // Two textures, used in turn: the upload never writes the texture the last frame showed (the
   // driver might wait for that frame), and one of the same size is overwritten in place.
