@@ -22,6 +22,7 @@ struct GuiFlags {
   int quit_after_frames = -1;
   std::string rate_cap = "0";
   bool paused = false, no_vsync = false, frame_times = false, full_redraw = false;
+  bool swap_buffers = false;
 };
 
 int run_gui(const GuiFlags& f) {
@@ -44,6 +45,7 @@ int run_gui(const GuiFlags& f) {
   o.quit_after_frames = f.quit_after_frames;
   o.vsync = !f.no_vsync;
   o.full_redraw = f.full_redraw;
+  o.swap_buffers = f.swap_buffers;
   o.report_frame_times = f.frame_times;
   return studio::run_window(std::move(o));
 }
@@ -68,6 +70,9 @@ void add_gui_command(CLI::App& app) {
   cmd->add_flag("--no-vsync", f->no_vsync, "do not wait for the display (frame-time benchmark)");
   cmd->add_flag("--full-redraw", f->full_redraw,
                 "draw every frame whole, not only where it changed (frame-time benchmark's reference)");
+  cmd->add_flag("--swap-buffers", f->swap_buffers,
+                "present each frame by a buffer swap, not by copying what changed to the screen (frame-time "
+                "benchmark's reference)");
   cmd->add_flag("--frame-times", f->frame_times, "print median and 95th percentile frame time on exit");
   cmd->callback([f] {
     const int status = run_gui(*f);

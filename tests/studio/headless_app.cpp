@@ -17,6 +17,13 @@ void expect_app_golden(HeadlessApp& h, const std::string& name) {
   EXPECT_TRUE(msg.empty()) << msg;
 }
 
+PictureThread::ContextFactory headless_picture_context() {
+  struct Context : PictureContext {
+    std::unique_ptr<ui::HeadlessContext> context = ui::make_headless_context();
+  };
+  return [] { return std::make_unique<Context>(); };
+}
+
 AppOptions test_options(const std::string& task, int samples) {
   AppOptions o;
   o.config = ExperimentConfig::for_task(task);
@@ -66,6 +73,7 @@ void HeadlessApp::frame(int n) {
     retained_->draw(*ImGui::GetDrawData(), kWindowBackground);
     retained_->present(window_->framebuffer());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    app_->after_swap();  // wakes a picture thread, if the options gave one
   }
 }
 

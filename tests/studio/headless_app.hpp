@@ -13,9 +13,14 @@
 #include "ui/headless/headless_context.hpp"
 #include "ui/studio/app.hpp"
 #include "ui/studio/app_state.hpp"
+#include "ui/studio/picture_thread.hpp"
 #include "ui/studio/retained_frame.hpp"
 
 namespace es::studio::testing {
+
+// A picture thread's context for AppOptions::picture_context: a headless one of its own, as the
+// window's is an EGL surfaceless one.
+PictureThread::ContextFactory headless_picture_context();
 
 class HeadlessApp {
  public:
@@ -39,6 +44,7 @@ class HeadlessApp {
   ui::Image pixels() const { return window_->read_pixels(); }
   ui::Image whole_redraw();
   double last_share() const { return retained_->last_share(); }  // of the pixels redrawn
+  double last_covered_share() const { return retained_->last_covered_share(); }
   // Runs frames until no picture is being built in the background for a while (goldens).
   void settle();
 

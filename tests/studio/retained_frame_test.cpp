@@ -13,39 +13,70 @@ using namespace es::studio;
 using es::studio::testing::HeadlessApp;
 using es::studio::testing::test_options;
 
-TEST(RetainedFrame, EveryFrameDrawnWhereItChangedEqualsItDrawnWhole) {
-  AppOptions o = test_options("reacher", 20);
+namespace {
+
+// 80 frames with a learner running, the mouse over widgets, clicks and a dragged slider, each
+// compared byte for byte with the same frame drawn whole. Returns how many were redrawn in part
+// (or not at all) and how many drew a picture over nothing it hides (draw_passes.hpp).
+struct Shares {
+  int partial = 0, none = 0, covered = 0;
+};
+// With `min_covered`, frames go on after the 80 (up to 20 s) until that many drew a picture over
+// what it hides: a picture thread beside a loaded machine's other tests may be slow.
+Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
   o.start_paused = false;  // numbers, curves and pictures change while the test runs
   o.settings.show_frame_stats = true;
   o.settings.replay = true;
   HeadlessApp h(std::move(o));
   h.frame(3);
   const ImVec2 over[] = {h.at("beta"), h.at("pause"), h.at("step"), h.at("outcome"), h.at("scene")};
-  int partial = 0, none = 0;
-  for (int i = 0; i < 80; ++i) {
+  Shares s;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  for (int i = 0; i < 80 || (s.covered < min_covered && std::chrono::steady_clock::now() < deadline); ++i) {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 p = over[(i / 8) % 5];
     io.MousePos = ImVec2(p.x + static_cast<float>(i % 8), p.y);
     // Clicks: pause (its label and the learner's state change), then step while paused.
-    io.MouseDown[0] = i == 50 || i == 51 || i == 58 || i == 59;
+    io.MouseDown[0] = i == 50 || i == 51 || i == 58 || i == 59;  // (then the replay goes on)
     if (i >= 64 && i < 76) {  // the beta slider's grab dragged: it leaves pixels where it was
       io.MousePos = ImVec2(over[0].x - 30 + 5 * static_cast<float>(i - 64), over[0].y);
       io.MouseDown[0] = i < 75;
     }
     h.frame();
     const double share = h.last_share();
-    partial += share > 0 && share < 0.5;
-    none += share == 0;
+    s.partial += share > 0 && share < 0.5;
+    s.none += share == 0;
+    s.covered += h.last_covered_share() > 0.05;
     const es::ui::Image kept = h.pixels(), whole = h.whole_redraw();
-    ASSERT_EQ(kept.rgba.size(), whole.rgba.size());
+    EXPECT_EQ(kept.rgba.size(), whole.rgba.size());
+    if (kept.rgba.size() != whole.rgba.size()) break;
     std::size_t differ = 0;
     for (std::size_t b = 0; b < kept.rgba.size(); ++b) differ += kept.rgba[b] != whole.rgba[b];
-    ASSERT_EQ(differ, 0u) << "bytes differ in frame " << i << " (" << 100 * share << " % redrawn)";
+    EXPECT_EQ(differ, 0u) << "bytes differ in frame " << i << " (" << 100 * share << " % redrawn)";
+    if (differ) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
+  return s;
+}
+
+}  // namespace
+
+// Each picture redrawn in place (no picture thread): those frames are drawn whole.
+TEST(RetainedFrame, EveryFrameDrawnWhereItChangedEqualsItDrawnWhole) {
+  const Shares s = every_frame_equals_it_drawn_whole(test_options("reacher", 20));
   // Not a test of whole frames only: many frames redrew a part of the window or nothing.
-  EXPECT_GT(partial + none, 20);  // whole ones: each picture redrawn in place here (no picture thread)
-  EXPECT_GT(partial, 5);
+  EXPECT_GT(s.partial + s.none, 20);
+  EXPECT_GT(s.partial, 5);
+}
+
+// As in the window: pictures drawn on a thread of their own arrive as new textures, and each
+// is drawn over nothing it hides.
+TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHideWhatIsUnder) {
+  AppOptions o = test_options("reacher", 20);
+  o.picture_context = es::studio::testing::headless_picture_context();
+  const Shares s = every_frame_equals_it_drawn_whole(std::move(o), 4);
+  EXPECT_GT(s.partial, 5);
+  EXPECT_GE(s.covered, 4);
 }
 
 // The panels take new snapshots at most every live_redraw_interval (App::frame), so numbers do

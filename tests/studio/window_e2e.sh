@@ -127,23 +127,33 @@ fi
 drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/app.log")
 [ "${drawn:-0}" -ge 1 ] || { echo "the picture thread drew no picture:"; cat "$out/app.log"; exit 1; }
 # A paused window nobody touches redraws nothing and presents nothing (retained_frame.hpp); what
-# the X server shows is still the window's frame: the window captured from the server mid-run
-# against the app's own screenshot of its last frame (the same picture but for the status
-# line's frame time, redrawn twice a second).
-XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 100 \
+# the X server shows is still the window's frame, though only the rectangles that changed reach
+# the screen (glfw_sub_buffer.hpp): the window captured from the server mid-run against the
+# app's own screenshot of its last frame (the same picture but for the status line's frame time,
+# redrawn twice a second). In between, one click on Step: one iteration, so the pictures, curves
+# and numbers change where the rest of the window does not.
+# (200 frames: 60 a second until a second after the click, then 10: the app is still running when
+# the screen is captured.)
+XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 200 \
   --frame-times --screenshot "$out/paused.png" >"$out/paused.log" 2>&1 &
 app=$!
 wait_for_window "$out/paused.log"
+sleep 1
+# Step, in the Controls panel of the default layout (at 123, 293), then the mouse off the panels.
+xdotool mousemove --window "$wid" 123 293 && sleep 0.3 && xdotool click 1 && sleep 0.3 &&
+  xdotool mousemove --window "$wid" 640 715 || { echo "xdotool could not click Step"; exit 1; }
 sleep 3  # (the first second at 60 frames a second: the window's own events wake it; then 10)
 # (The screen is the window's size and there is no window manager: the window is the screen.
 # -screen: read the screen's pixels, the windows' contents with them.)
 timeout 20 import -screen -window root "$out/server.png" 2>/dev/null || { echo "could not capture the screen"; exit 1; }
 wait "$app" || { echo "the paused app failed"; cat "$out/paused.log"; exit 1; }
 app=""
+stepped=$(sed -nE 's/^learner: .* to ([0-9]+)\) in .*/\1/p' "$out/paused.log")
+[ "${stepped:-0}" -ge 1 ] || { echo "the click on Step ran no iteration:"; cat "$out/paused.log"; exit 1; }
 redrawn=$(sed -nE 's/.*pixels redrawn: median ([0-9.e+-]+) %.*/\1/p' "$out/paused.log")
 [ "$redrawn" = "0" ] || { echo "the paused window redrew ${redrawn:-?} % of its pixels (median), not 0:"; cat "$out/paused.log"; exit 1; }
 differ=$(compare -metric AE -fuzz 2% "$out/server.png" "$out/paused.png" null: 2>&1 || true)
 [[ "$differ" =~ ^[0-9]+$ ]] || { echo "could not compare the window with the screenshot: $differ"; exit 1; }
 [ "$differ" -le 9216 ] || { echo "the X server shows another picture than the app drew: $differ pixels differ (1 % is 9216)"; exit 1; }
 echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), $drawn pictures, exit 0;" \
-  "paused: nothing redrawn, the server's window within $differ pixels of the app's frame"
+  "paused: nothing redrawn (median), $stepped step, the server's window within $differ pixels of the app's frame"

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "ui/studio/config_dir.hpp"
 #include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
+#include "ui/studio/glfw_sub_buffer.hpp"
 #include "ui/studio/learner_set.hpp"
 #include "ui/studio/retained_frame.hpp"
 
@@ -177,7 +179,9 @@ int run_window(WindowOptions o) {
       glfwSetWindowRefreshCallback(window, refresh_callback);
       FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); present and swap
       FrameStats shaded_stats;                    // percent of the pixels redrawn
-      RetainedFrame retained(o.full_redraw);
+      const std::optional<SubBufferPresenter> sub_buffer =
+          o.full_redraw || o.swap_buffers ? std::nullopt : SubBufferPresenter::for_current_context();
+      RetainedFrame retained(o.full_redraw, sub_buffer ? KeptIn::window_back_buffer : KeptIn::own_framebuffer);
       using seconds = std::chrono::duration<double>;
       FramePacer pacer(o.max_fps, o.idle_fps, std::chrono::steady_clock::now());
       LearnerRate learner_rate;
@@ -200,12 +204,13 @@ int run_window(WindowOptions o) {
         std::optional<std::filesystem::path> shot = app.take_window_screenshot_request();
         if (last && !o.screenshot.empty()) shot = o.screenshot;
         // A frame that changed nothing is not presented: the window still shows the last one (a
-        // copy of the kept frame costs 1.5 ms of rasteriser time at 1280x720). The window system
+        // copy of the kept frame costs 3-4 ms of rasteriser time at 1280x720). The window system
         // says when it lost the window's pixels (the refresh callback: exposed, resized).
         const bool present = drew || hooks.exposed || shot;
+        const bool exposed = hooks.exposed;
         hooks.exposed = false;
         const auto ts = std::chrono::steady_clock::now();
-        if (present) {
+        if (present && !sub_buffer) {
           retained.present(0);
           glViewport(0, 0, fw, fh);
         }
@@ -218,7 +223,17 @@ int run_window(WindowOptions o) {
             if (last) status = 1;
           }
         }
-        if (present) glfwSwapBuffers(window);
+        if (sub_buffer) {
+          // The back buffer is the kept frame: only what changed goes to the screen, all of it
+          // when the window system lost the window's pixels.
+          if (exposed) {
+            sub_buffer->copy({PixelRect{0, 0, fw, fh}}, fh);
+          } else if (drew) {
+            sub_buffer->copy(retained.damage(), fh);
+          }
+        } else if (present) {
+          glfwSwapBuffers(window);
+        }
         app.after_swap();
         const auto t1 = std::chrono::steady_clock::now();
         using ms_d = std::chrono::duration<double, std::milli>;

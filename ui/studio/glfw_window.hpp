@@ -24,6 +24,10 @@ struct WindowOptions {
   // Every frame drawn whole rather than only where it changed (retained_frame.hpp): the
   // reference the frame-time benchmark compares with.
   bool full_redraw = false;
+  // Presented by a buffer swap, the frame kept in a framebuffer of its own and copied whole into
+  // the back buffer first, even where only the changed rectangles could be copied to the screen
+  // (ui/studio/glfw_sub_buffer.hpp): the benchmark's reference for that. --full-redraw implies it.
+  bool swap_buffers = false;
   std::filesystem::path config_dir;  // for imgui.ini; empty: the user's config dir
   // Test hooks
   std::filesystem::path screenshot;  // whole window, written at the last frame (or on quit)

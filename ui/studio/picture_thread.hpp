@@ -44,6 +44,7 @@ class PictureThread {
   struct Picture {
     ui::Image image;
     double seconds = 0.0;  // the picture thread's time for it (draw, rasterise, read back)
+    bool opaque = false;   // every pixel of alpha 1 (checked here, off the UI thread)
   };
 
   explicit PictureThread(ContextFactory make_context);

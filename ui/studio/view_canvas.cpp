@@ -3,13 +3,43 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <vector>
 
 #include "ui/gl/gl.hpp"
 #include "ui/studio/picture_thread.hpp"
 
 namespace es::studio {
 
+namespace {
+
+// The canvases alive, for shows_opaque (UI thread only).
+std::vector<const ViewCanvas*>& live_canvases() {
+  static std::vector<const ViewCanvas*> canvases;
+  return canvases;
+}
+
+ImTextureID texture_id(unsigned texture) {
+  return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture));
+}
+
+}  // namespace
+
+ViewCanvas::ViewCanvas(int samples) : samples_(samples) {
+  live_canvases().push_back(this);
+}
+
+bool ViewCanvas::shows_opaque(ImTextureID texture) {
+  for (const ViewCanvas* c : live_canvases()) {
+    if (c->target_ && texture_id(c->target_->texture()) == texture) return true;
+    for (const Uploaded& u : c->uploaded_) {
+      if (u.texture && texture_id(u.texture) == texture) return u.opaque;
+    }
+  }
+  return false;
+}
+
 ViewCanvas::~ViewCanvas() {
+  std::erase(live_canvases(), this);
   for (Uploaded& u : uploaded_) {
     if (u.texture) glDeleteTextures(1, &u.texture);
   }
@@ -92,6 +122,7 @@ void ViewCanvas::take_finished() {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   }
+  u.opaque = p->opaque;
   shown_ = std::move(p->image);
 }
 
@@ -105,11 +136,10 @@ void ViewCanvas::image(int width, int height) {
   const float w = static_cast<float>(width > 0 ? width : this->width());
   const float h = static_cast<float>(height > 0 ? height : this->height());
   if (target_ && !threaded()) {
-    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(target_->texture()));
-    ImGui::Image(id, ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));  // GL's rows start at the bottom
+    // GL's rows start at the bottom.
+    ImGui::Image(texture_id(target_->texture()), ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));
   } else {
-    const auto id = reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(uploaded_[shown_index_].texture));
-    ImGui::Image(id, ImVec2(w, h));  // the thread's image is top row first
+    ImGui::Image(texture_id(uploaded_[shown_index_].texture), ImVec2(w, h));  // its image is top row first
   }
 }
 

@@ -2,6 +2,8 @@
 // One panel's picture: a renderer FrameTarget that a DrawList is drawn into only when what it
 // shows changed (a new snapshot, a resize, an edit), then shown with ImGui::Image. Redrawing on
 // change rather than every frame keeps frame times low under llvmpipe.
+#include <imgui.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
@@ -33,7 +35,7 @@ class PictureThread;
 
 class ViewCanvas {
  public:
-  explicit ViewCanvas(int samples = 1) : samples_(samples) {}
+  explicit ViewCanvas(int samples = 1);
   ~ViewCanvas();
   ViewCanvas(const ViewCanvas&) = delete;
   ViewCanvas& operator=(const ViewCanvas&) = delete;
@@ -64,6 +66,12 @@ class ViewCanvas {
   // How many times, in this process, a canvas redrew its texture in place (no picture thread):
   // a frame kept between frames (retained_frame.hpp) cannot see that in ImGui's draw lists.
   static std::uint64_t in_place_redraws() { return in_place_redraws_.load(std::memory_order_relaxed); }
+  // Whether `texture` is a picture of a canvas alive in this process with every texel of alpha 1
+  // (draw_passes.hpp skips what such a picture hides). A picture drawn here is, by construction:
+  // its target is cleared to opaque white and DebugDraw blends alpha as one minus source alpha
+  // over one. One from the picture thread says so itself (PictureThread::Picture::opaque).
+  // The UI thread's GL names: call it there only.
+  static bool shows_opaque(ImTextureID texture);
   // Whether a finished picture can be shown.
   bool ready() const { return target_ != nullptr || shown_.width > 0; }
   ui::Image read_pixels() const;
@@ -84,6 +92,7 @@ class ViewCanvas {
   struct Uploaded {
     unsigned texture = 0;
     int width = 0, height = 0;
+    bool opaque = false;
   };
   Uploaded uploaded_[2];  // from the picture thread: its pictures, uploaded in turn
   int shown_index_ = 0;

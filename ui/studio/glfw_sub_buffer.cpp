@@ -1,0 +1,39 @@
+#include "ui/studio/glfw_sub_buffer.hpp"
+
+#include <string_view>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include "ui/gl/gl.hpp"
+
+namespace es::studio {
+
+std::optional<SubBufferPresenter> SubBufferPresenter::for_current_context() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string_view r = renderer ? renderer : "";
+  if (r.find("llvmpipe") == r.npos && r.find("softpipe") == r.npos) return std::nullopt;
+  if (!glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) return std::nullopt;  // none under EGL
+  // GLX entry points through GLFW's loader (glXGetProcAddress), so that no GLX header meets
+  // glad's GL one: the current display and drawable are the window's.
+  using GetDisplay = void* (*)();
+  using GetDrawable = unsigned long (*)();
+  const auto display = reinterpret_cast<GetDisplay>(glfwGetProcAddress("glXGetCurrentDisplay"));
+  const auto drawable = reinterpret_cast<GetDrawable>(glfwGetProcAddress("glXGetCurrentDrawable"));
+  SubBufferPresenter p;
+  p.copy_ = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+  if (!display || !drawable || !p.copy_) return std::nullopt;
+  p.display_ = display();
+  p.drawable_ = drawable();
+  if (!p.display_ || !p.drawable_) return std::nullopt;
+  return p;
+}
+
+void SubBufferPresenter::copy(const std::vector<PixelRect>& rects, int height) const {
+  // GLX counts rows from the bottom. Each copy flushes the context and waits for its pixels.
+  for (const PixelRect& r : rects) {
+    if (!r.empty()) copy_(display_, drawable_, r.x0, height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
+  }
+}
+
+}  // namespace es::studio
