@@ -12,7 +12,11 @@
 # presents nothing for a frame that changed nothing; ui/studio/retained_frame.hpp). At the
 # interactive pace also the learning window drawn whole in every frame (--full-redraw), the
 # reference of that change, and at the idle pace the paused window drawn whole (the paused window
-# the issue's aim was set against: before this change every frame was drawn whole). Then the learner's rate with the window open, idle and interactive,
+# the issue's aim was set against: before this change every frame was drawn whole). Where the
+# changed rectangles are copied to the screen (ui/studio/glfw_sub_buffer.hpp), at the interactive
+# and idle paces also the window presented by a buffer swap (--swap-buffers: its kept frame copied
+# whole into the back buffer first), learning and paused, the reference of that change. Then the
+# learner's rate with the window open, idle and interactive,
 # against the same learner headless (`empowered run`, as many threads, the same iterations from
 # the start).
 #   gui_bench.sh EMPOWERED_BINARY [FRAMES] [--json FILE]
@@ -21,7 +25,8 @@
 # gui.app_frame_ms.median.<task>[_paused], gui.redrawn_percent.median.<task>[_paused],
 # gui.p95_ratio_to_paused.<task> and gui.p95_ratio_to_paused_idle.<task> (unpaced); the same
 # under gui.interactive.* (with _full_redraw figures and p95_ratio_to_full_redraw) and gui.idle.*
-# (with _paused_full_redraw figures and p95_ratio_to_paused_full_redraw);
+# (with _paused_full_redraw figures and p95_ratio_to_paused_full_redraw), both with
+# _swap_buffers and _paused_swap_buffers figures and p95_ratio_to_swap_buffers;
 # gui.learner_rate.<task> (idle window),
 # gui.interactive.learner_rate.<task>, gui.learner_rate.<task>_headless (iterations per second)
 # and gui.learner_rate_ratio.<task>, gui.interactive.learner_rate_ratio.<task>[_full_redraw].
@@ -51,6 +56,8 @@ window() {
   [ "$mode" = paused ] && flags+=(--paused)
   [ "$mode" = full ] && flags+=(--full-redraw)
   [ "$mode" = paused_full ] && flags+=(--paused --full-redraw)
+  [ "$mode" = swap ] && flags+=(--swap-buffers)
+  [ "$mode" = paused_swap ] && flags+=(--paused --swap-buffers)
   [ "$pace" = unpaced ] && flags+=(--no-vsync)
   if [ "$pace" = interactive ]; then
     (sleep 0.3; exec xdotool "${mouse_chain[@]}") >/dev/null 2>&1 &
@@ -68,8 +75,8 @@ for task in reacher table-tennis puck; do
     n=$frames
     [ "$pace" = idle ] && n=130
     modes="learning paused"
-    [ "$pace" = interactive ] && modes="learning paused full"
-    [ "$pace" = idle ] && modes="learning paused paused_full"
+    [ "$pace" = interactive ] && modes="learning paused full swap paused_swap"
+    [ "$pace" = idle ] && modes="learning paused paused_full swap paused_swap"
     for mode in $modes; do
       report=$(window "$pace" "$mode" "$n")
       printf '%-13s %-11s %-8s %s\n' "$task" "$pace" "$mode" "$(echo "$report" | sed -E 's/ learner:.*//')"
@@ -112,7 +119,8 @@ for line in open(sys.argv[1]):
     if mode == "rate":
         rates.append((task, pace, float(report.split()[0])))
         continue
-    suffix = {"learning": "", "paused": "_paused", "full": "_full_redraw", "paused_full": "_paused_full_redraw"}[mode]
+    suffix = {"learning": "", "paused": "_paused", "full": "_full_redraw", "paused_full": "_paused_full_redraw",
+              "swap": "_swap_buffers", "paused_swap": "_paused_swap_buffers"}[mode]
     whole = re.search(r"median ([\d.]+) ms\s+p95 ([\d.]+) ms", report)
     frame = re.search(r"app\.frame\(\) \(panels, pictures\): median ([\d.]+) ms, p95 ([\d.]+) ms", report)
     redrawn = re.search(r"pixels redrawn: median ([\d.e+-]+) %, p95 ([\d.e+-]+) %", report)
@@ -130,6 +138,9 @@ for line in open(sys.argv[1]):
     if mode == "paused_full":
         figures[p + "p95_ratio_to_paused_full_redraw." + task] = (
             figures[p + "frame_ms.p95." + task] / figures[p + "frame_ms.p95." + task + "_paused_full_redraw"])
+    if mode == "swap":
+        figures[p + "p95_ratio_to_swap_buffers." + task] = (figures[p + "frame_ms.p95." + task] /
+                                                           figures[p + "frame_ms.p95." + task + "_swap_buffers"])
     if mode == "full":
         figures[p + "p95_ratio_to_full_redraw." + task] = (figures[p + "frame_ms.p95." + task] /
                                                           figures[p + "frame_ms.p95." + task + "_full_redraw"])

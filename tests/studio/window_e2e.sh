@@ -130,15 +130,18 @@ drawn=$(sed -nE 's/^pictures: ([0-9]+) drawn on the picture thread/\1/p' "$out/a
 # the X server shows is still the window's frame, though only the rectangles that changed reach
 # the screen (glfw_sub_buffer.hpp): the window captured from the server mid-run against the
 # app's own screenshot of its last frame (the same picture but for the status line's frame time,
-# redrawn twice a second). In between, one click on Step: one iteration, so the pictures, curves
+# redrawn twice a second). In between, the window is resized (the back buffer is the kept frame:
+# Mesa must learn its new size) and Step is clicked once: one iteration, so the pictures, curves
 # and numbers change where the rest of the window does not.
-# (200 frames: 60 a second until a second after the click, then 10: the app is still running when
+# (300 frames: 60 a second until a second after the click, then 10: the app is still running when
 # the screen is captured.)
-XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 200 \
+XDG_CONFIG_HOME="$out/config" "$bin" gui --paused --samples 20 --output-dir "$out/shots" --quit-after-frames 300 \
   --frame-times --screenshot "$out/paused.png" >"$out/paused.log" 2>&1 &
 app=$!
 wait_for_window "$out/paused.log"
 sleep 1
+xdotool windowsize "$wid" 1200 700 || { echo "xdotool could not resize the window"; exit 1; }
+sleep 0.5
 # Step, in the Controls panel of the default layout (at 123, 293), then the mouse off the panels.
 xdotool mousemove --window "$wid" 123 293 && sleep 0.3 && xdotool click 1 && sleep 0.3 &&
   xdotool mousemove --window "$wid" 640 715 || { echo "xdotool could not click Step"; exit 1; }
@@ -152,8 +155,11 @@ stepped=$(sed -nE 's/^learner: .* to ([0-9]+)\) in .*/\1/p' "$out/paused.log")
 [ "${stepped:-0}" -ge 1 ] || { echo "the click on Step ran no iteration:"; cat "$out/paused.log"; exit 1; }
 redrawn=$(sed -nE 's/.*pixels redrawn: median ([0-9.e+-]+) %.*/\1/p' "$out/paused.log")
 [ "$redrawn" = "0" ] || { echo "the paused window redrew ${redrawn:-?} % of its pixels (median), not 0:"; cat "$out/paused.log"; exit 1; }
-differ=$(compare -metric AE -fuzz 2% "$out/server.png" "$out/paused.png" null: 2>&1 || true)
+paused_size=$(identify -format "%wx%h" "$out/paused.png")
+[ "$paused_size" = "1200x700" ] || { echo "the resized window's screenshot is $paused_size, not 1200x700"; exit 1; }
+convert "$out/server.png" -crop 1200x700+0+0 +repage "$out/server_window.png"
+differ=$(compare -metric AE -fuzz 2% "$out/server_window.png" "$out/paused.png" null: 2>&1 || true)
 [[ "$differ" =~ ^[0-9]+$ ]] || { echo "could not compare the window with the screenshot: $differ"; exit 1; }
-[ "$differ" -le 9216 ] || { echo "the X server shows another picture than the app drew: $differ pixels differ (1 % is 9216)"; exit 1; }
+[ "$differ" -le 8400 ] || { echo "the X server shows another picture than the app drew: $differ pixels differ (1 % is 8400)"; exit 1; }
 echo "window e2e ok: drag moved Outcomes to $pos, screenshot $shot ($size, $colours colours), $drawn pictures, exit 0;" \
-  "paused: nothing redrawn (median), $stepped step, the server's window within $differ pixels of the app's frame"
+  "paused: nothing redrawn (median), resized, $stepped step, the server's window within $differ pixels of the app's frame"

@@ -38,8 +38,8 @@ class RetainedFrame {
   // Copies the kept frame into framebuffer `target` (0: the window's back buffer), which is
   // left bound. Nothing to do where the frame is kept in the window's back buffer.
   void present(unsigned target) const;
-  // The rectangles the last draw() redrew (display pixels, row 0 at the top): what changed on
-  // the screen.
+  // The rectangles the last draw() redrew (framebuffer pixels, row 0 at the top; the display's
+  // at a framebuffer scale of 1): what changed on the screen.
   const std::vector<PixelRect>& damage() const { return damage_rects_; }
   // The share of the frame's pixels the last draw() shaded (1 for a whole frame). A frame after
   // a canvas redrew its texture in place (ViewCanvas::in_place_redraws) is drawn whole.
