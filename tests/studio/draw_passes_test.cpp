@@ -11,6 +11,8 @@
 #include <functional>
 #include <vector>
 
+#include "tests/studio/imgui_without_gl.hpp"
+
 using es::studio::DrawPass;
 using es::studio::find_covers;
 using es::studio::OpaqueCover;
@@ -111,17 +113,6 @@ TEST(DrawPasses, ManyCoversStayWithinThePassLimitAndStillDrawEveryPixelOnce) {
 
 class CoverFrames : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ctx_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-    io.Fonts->SetTexID(texture(1));
-    io.DisplaySize = ImVec2(400, 300);
-  }
-  void TearDown() override { ImGui::DestroyContext(ctx_); }
   // The covers of the frame `ui` draws in a window at (10, 10), textures 7 and 8 opaque.
   std::vector<OpaqueCover> covers(const std::function<void()>& ui) {
     std::vector<OpaqueCover> c;
@@ -138,7 +129,7 @@ class CoverFrames : public ::testing::Test {
     }
     return c;
   }
-  ImGuiContext* ctx_ = nullptr;
+  es::studio::testing::ImGuiWithoutGl imgui_;
 };
 
 TEST_F(CoverFrames, AnImageOfAnOpaqueTextureIsACoverOfItsPixels) {

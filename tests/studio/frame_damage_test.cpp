@@ -11,6 +11,8 @@
 #include <limits>
 #include <vector>
 
+#include "tests/studio/imgui_without_gl.hpp"
+
 using es::studio::FrameDamage;
 using es::studio::PixelRect;
 
@@ -18,17 +20,6 @@ namespace {
 
 class ImGuiFrames : public ::testing::Test {
  protected:
-  void SetUp() override {
-    ctx_ = ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;
-    unsigned char* pixels = nullptr;
-    int w = 0, h = 0;
-    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-    io.Fonts->SetTexID(reinterpret_cast<ImTextureID>(std::intptr_t{1}));
-    size(400, 300);
-  }
-  void TearDown() override { ImGui::DestroyContext(ctx_); }
   void size(float w, float h) { ImGui::GetIO().DisplaySize = ImVec2(w, h); }
   // One frame of `ui`, compared with the last one.
   std::vector<PixelRect> frame(const std::function<void()>& ui) {
@@ -81,7 +72,7 @@ class ImGuiFrames : public ::testing::Test {
   const std::vector<PixelRect> whole{PixelRect{0, 0, 400, 300}};
 
  private:
-  ImGuiContext* ctx_ = nullptr;
+  es::studio::testing::ImGuiWithoutGl imgui_;
 };
 
 TEST_F(ImGuiFrames, TheFirstFrameIsWholeAndAnUnchangedOneHasNoDamage) {
