@@ -199,7 +199,7 @@ int run_window(WindowOptions o) {
         const auto te = std::chrono::steady_clock::now();
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window, &fw, &fh);
-        if (sub_buffer && (fw != kept_w || fh != kept_h)) {
+        if (sub_buffer && fw > 0 && fh > 0 && (fw != kept_w || fh != kept_h)) {  // (not while minimised)
           // Mesa learns a window's new size when it is swapped (drisw re-reads the drawable's
           // geometry after a swap only): without one the back buffer keeps its old size and the
           // frame lands rows off. The swap shows the last frame once more; the new size is then
