@@ -1,7 +1,8 @@
 #pragma once
 // The app under OSMesa with scripted input: the same App::frame() as the window, ImGui's
-// OpenGL3 backend drawing through the window's RetainedFrame into a FrameTarget instead of a window, and mouse input
-// set on ImGuiIO directly (1.86 has no event queue yet). A fixed time step makes frames reproducible.
+// OpenGL3 backend drawing through the window's RetainedFrame into a FrameTarget instead of a
+// window, and mouse input set on ImGuiIO directly (1.86 has no event queue yet). A fixed time
+// step makes frames reproducible.
 #include <imgui.h>
 
 #include <chrono>

@@ -146,8 +146,8 @@ sleep 0.5
 xdotool mousemove --window "$wid" 123 293 && sleep 0.3 && xdotool click 1 && sleep 0.3 &&
   xdotool mousemove --window "$wid" 640 715 || { echo "xdotool could not click Step"; exit 1; }
 sleep 3  # (the first second at 60 frames a second: the window's own events wake it; then 10)
-# (The screen is the window's size and there is no window manager: the window is the screen.
-# -screen: read the screen's pixels, the windows' contents with them.)
+# (There is no window manager: the window is at the screen's top left corner, cropped out of it
+# below. -screen: read the screen's pixels, the windows' contents with them.)
 timeout 20 import -screen -window root "$out/server.png" 2>/dev/null || { echo "could not capture the screen"; exit 1; }
 wait "$app" || { echo "the paused app failed"; cat "$out/paused.log"; exit 1; }
 app=""

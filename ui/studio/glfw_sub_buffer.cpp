@@ -9,7 +9,7 @@
 
 namespace es::studio {
 
-std::optional<SubBufferPresenter> SubBufferPresenter::for_current_context() {
+std::optional<SubBufferPresenter> SubBufferPresenter::for_window(GLFWwindow* window) {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const std::string_view r = renderer ? renderer : "";
   if (r.find("llvmpipe") == r.npos && r.find("softpipe") == r.npos) return std::nullopt;
@@ -21,12 +21,21 @@ std::optional<SubBufferPresenter> SubBufferPresenter::for_current_context() {
   const auto display = reinterpret_cast<GetDisplay>(glfwGetProcAddress("glXGetCurrentDisplay"));
   const auto drawable = reinterpret_cast<GetDrawable>(glfwGetProcAddress("glXGetCurrentDrawable"));
   SubBufferPresenter p;
+  p.window_ = window;
   p.copy_ = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
   if (!display || !drawable || !p.copy_) return std::nullopt;
   p.display_ = display();
   p.drawable_ = drawable();
   if (!p.display_ || !p.drawable_) return std::nullopt;
   return p;
+}
+
+bool SubBufferPresenter::follow_size(int width, int height) {
+  if (width <= 0 || height <= 0 || (width == width_ && height == height_)) return false;
+  if (width_) glfwSwapBuffers(window_);
+  width_ = width;
+  height_ = height;
+  return true;
 }
 
 void SubBufferPresenter::copy(const std::vector<PixelRect>& rects, int height) const {

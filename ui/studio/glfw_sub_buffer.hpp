@@ -17,21 +17,32 @@
 
 #include "ui/studio/frame_damage.hpp"
 
+struct GLFWwindow;
+
 namespace es::studio {
 
 class SubBufferPresenter {
  public:
-  // For the context current on this thread (a GLFW window's, loaded with glad), if its GLX has
+  // For `window`, whose context is current on this thread (loaded with glad), if its GLX has
   // GLX_MESA_copy_sub_buffer and its renderer is a software one; else none.
-  static std::optional<SubBufferPresenter> for_current_context();
+  static std::optional<SubBufferPresenter> for_window(GLFWwindow* window);
+  // Called each frame before drawing with the framebuffer's size. Mesa learns a window's new
+  // size when it is swapped (drisw re-reads the drawable's geometry after a swap only): without
+  // one the back buffer keeps its old size and the frame lands rows off (20 px after 1280x720 ->
+  // 1200x700). So a new size is swapped once (the last frame shown once more); true then: the
+  // frame, drawn whole at the new size, is to be copied whole. A minimised window's zero size is
+  // not taken for the back buffer's.
+  bool follow_size(int width, int height);
   // Copies `rects` (pixels, row 0 at the top) of the back buffer of height `height` to the screen.
   void copy(const std::vector<PixelRect>& rects, int height) const;
 
  private:
   using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int width, int height);
+  GLFWwindow* window_ = nullptr;
   CopySubBuffer copy_ = nullptr;
   void* display_ = nullptr;
   unsigned long drawable_ = 0;
+  int width_ = 0, height_ = 0;  // the back buffer's, as Mesa knows it
 };
 
 }  // namespace es::studio

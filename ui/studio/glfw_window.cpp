@@ -179,10 +179,9 @@ int run_window(WindowOptions o) {
       glfwSetWindowRefreshCallback(window, refresh_callback);
       FrameStats stats, build_stats, swap_stats;  // whole frame; app.frame(); present and swap
       FrameStats shaded_stats;                    // percent of the pixels redrawn
-      const std::optional<SubBufferPresenter> sub_buffer =
-          o.full_redraw || o.swap_buffers ? std::nullopt : SubBufferPresenter::for_current_context();
+      std::optional<SubBufferPresenter> sub_buffer =
+          o.full_redraw || o.swap_buffers ? std::nullopt : SubBufferPresenter::for_window(window);
       RetainedFrame retained(o.full_redraw, sub_buffer ? KeptIn::window_back_buffer : KeptIn::own_framebuffer);
-      int kept_w = 0, kept_h = 0;  // the back buffer's size, where it is the kept frame
       using seconds = std::chrono::duration<double>;
       FramePacer pacer(o.max_fps, o.idle_fps, std::chrono::steady_clock::now());
       LearnerRate learner_rate;
@@ -199,16 +198,7 @@ int run_window(WindowOptions o) {
         const auto te = std::chrono::steady_clock::now();
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window, &fw, &fh);
-        if (sub_buffer && fw > 0 && fh > 0 && (fw != kept_w || fh != kept_h)) {  // (not while minimised)
-          // Mesa learns a window's new size when it is swapped (drisw re-reads the drawable's
-          // geometry after a swap only): without one the back buffer keeps its old size and the
-          // frame lands rows off. The swap shows the last frame once more; the new size is then
-          // drawn whole and copied whole.
-          if (kept_w) glfwSwapBuffers(window);
-          kept_w = fw;
-          kept_h = fh;
-          hooks.exposed = true;
-        }
+        if (sub_buffer && sub_buffer->follow_size(fw, fh)) hooks.exposed = true;
         const bool drew = retained.draw(*ImGui::GetDrawData(), kWindowBackground);
         if (frame >= o.warmup_frames) shaded_stats.add(100.0 * retained.last_share());
         const bool last = o.quit_after_frames >= 0 && frame + 1 >= o.quit_after_frames;

@@ -31,8 +31,7 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   height_ = h;
   if (kept_in_ == KeptIn::own_framebuffer) {
     if (!kept_) {
-      kept_ = std::make_unique<ui::FrameTarget>(w, h, 1);
-      damage_.invalidate();
+      kept_ = std::make_unique<ui::FrameTarget>(w, h, 1);  // (a first size: invalidated above)
     } else if (w != kept_->width() || h != kept_->height()) {
       kept_->resize(w, h);
     }
@@ -55,8 +54,7 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   each_command(frame, [&](const ImDrawCmd& c) { clips_.push_back(c.ClipRect); });
   // (The covers are in display pixels too.)
   const std::vector<DrawPass> passes =
-      plan_passes(rects, scaled ? std::vector<OpaqueCover>{}
-                                : find_covers(frame, [](ImTextureID t) { return ViewCanvas::shows_opaque(t); }));
+      plan_passes(rects, scaled ? std::vector<OpaqueCover>{} : find_covers(frame, ViewCanvas::shows_opaque));
   std::int64_t covered = 0;
   for (const DrawPass& pass : passes) covered += pass.first > 0 ? pass.rect.area() : 0;
   last_covered_share_ = static_cast<double>(covered) / (std::int64_t{w} * h);
