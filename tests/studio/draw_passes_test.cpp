@@ -191,4 +191,30 @@ TEST_F(CoverFrames, ACoverIsClippedToItsCommandAndHoldsOnlyPixelsWhoseCentresItC
   EXPECT_EQ(fractional[0].rect, (PixelRect{51, 61, 150, 160}));
 }
 
+// A cover's texels are copied instead of shaded only where the quad shows them one to a pixel.
+TEST_F(CoverFrames, ACoverShowsItsTextureOneTexelToAPixelOnlyAtItsOwnSizeOnWholePixelsAndUpright) {
+  ImVec2 at;
+  const auto c = covers([&] {
+    at = ImGui::GetCursorScreenPos();
+    ImGui::Image(texture(7), ImVec2(64, 48));
+  });
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].texture, texture(7));
+  EXPECT_EQ(c[0].quad_min.x, at.x);
+  EXPECT_EQ(c[0].quad_min.y, at.y);
+  EXPECT_TRUE(c[0].one_texel_per_pixel(64, 48));
+  EXPECT_FALSE(c[0].one_texel_per_pixel(65, 48));  // a picture shown stretched (before a resize)
+  EXPECT_FALSE(c[0].one_texel_per_pixel(64, 47));
+  const auto flipped = covers([] { ImGui::Image(texture(7), ImVec2(64, 48), ImVec2(0, 1), ImVec2(1, 0)); });
+  ASSERT_EQ(flipped.size(), 1u);
+  EXPECT_FALSE(flipped[0].one_texel_per_pixel(64, 48));  // rows bottom first: not a copy of rows
+  const auto part = covers([] { ImGui::Image(texture(7), ImVec2(64, 48), ImVec2(0, 0), ImVec2(0.5f, 1)); });
+  ASSERT_EQ(part.size(), 1u);
+  EXPECT_FALSE(part[0].one_texel_per_pixel(64, 48));
+  const auto fractional =
+      covers([] { ImGui::GetWindowDrawList()->AddImage(texture(7), ImVec2(50.5f, 60), ImVec2(114.5f, 108)); });
+  ASSERT_EQ(fractional.size(), 1u);
+  EXPECT_FALSE(fractional[0].one_texel_per_pixel(64, 48));
+}
+
 }  // namespace

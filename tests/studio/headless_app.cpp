@@ -69,6 +69,7 @@ void HeadlessApp::frame(int n) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     app_->frame();
+    if (overlay_) overlay_();
     ImGui::Render();
     retained_->draw(*ImGui::GetDrawData(), kWindowBackground);
     retained_->present(window_->framebuffer());

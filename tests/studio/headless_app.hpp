@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <string>
 #include <thread>
@@ -46,6 +47,9 @@ class HeadlessApp {
   ui::Image whole_redraw();
   double last_share() const { return retained_->last_share(); }  // of the pixels redrawn
   double last_covered_share() const { return retained_->last_covered_share(); }
+  double last_copied_share() const { return retained_->last_copied_share(); }
+  // Called in each frame after the app's panels, before ImGui renders: what a test draws over them.
+  void set_overlay(std::function<void()> overlay) { overlay_ = std::move(overlay); }
   // Runs frames until no picture is being built in the background for a while (goldens).
   void settle();
 
@@ -59,6 +63,7 @@ class HeadlessApp {
   std::unique_ptr<ui::FrameTarget> window_, whole_;
   std::unique_ptr<RetainedFrame> retained_;  // draws the frames into window_, as the window does
   std::unique_ptr<App> app_;
+  std::function<void()> overlay_;
   int width_, height_;
 };
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -17,12 +18,14 @@ namespace {
 
 // 80 frames with a learner running, the mouse over widgets, clicks and a dragged slider, each
 // compared byte for byte with the same frame drawn whole. Returns how many were redrawn in part
-// (or not at all) and how many drew a picture over nothing it hides (draw_passes.hpp).
+// (or not at all), how many drew a picture over nothing it hides (draw_passes.hpp) and how many
+// copied a picture's texels instead of shading them (ViewCanvas::copy_source).
 struct Shares {
-  int partial = 0, none = 0, covered = 0;
+  int partial = 0, none = 0, covered = 0, copied = 0;
 };
 // With `min_covered`, frames go on after the 80 (up to 20 s) until that many drew a picture over
-// what it hides: a picture thread beside a loaded machine's other tests may be slow.
+// what it hides and that many copied one: a picture thread beside a loaded machine's other tests
+// may be slow.
 Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
   o.start_paused = false;  // numbers, curves and pictures change while the test runs
   o.settings.show_frame_stats = true;
@@ -30,9 +33,19 @@ Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
   HeadlessApp h(std::move(o));
   h.frame(3);
   const ImVec2 over[] = {h.at("beta"), h.at("pause"), h.at("step"), h.at("outcome"), h.at("scene")};
+  // Text and a box over the scene's picture, drawn after it (as a tooltip is): where a picture
+  // that arrived is copied, what lies over it must still be drawn there.
+  const ImVec2 scene = over[4];
+  h.set_overlay([scene] {
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    dl->AddRectFilled(ImVec2(scene.x - 40, scene.y - 12), ImVec2(scene.x + 40, scene.y + 12),
+                      IM_COL32(20, 90, 160, 200));
+    dl->AddText(ImVec2(scene.x - 34, scene.y - 8), IM_COL32_WHITE, "over it");
+  });
   Shares s;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  for (int i = 0; i < 80 || (s.covered < min_covered && std::chrono::steady_clock::now() < deadline); ++i) {
+  for (int i = 0;
+       i < 80 || (std::min(s.covered, s.copied) < min_covered && std::chrono::steady_clock::now() < deadline); ++i) {
     ImGuiIO& io = ImGui::GetIO();
     const ImVec2 p = over[(i / 8) % 5];
     io.MousePos = ImVec2(p.x + static_cast<float>(i % 8), p.y);
@@ -47,6 +60,7 @@ Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
     s.partial += share > 0 && share < 0.5;
     s.none += share == 0;
     s.covered += h.last_covered_share() > 0.05;
+    s.copied += h.last_copied_share() > 0.05;
     const es::ui::Image kept = h.pixels(), whole = h.whole_redraw();
     EXPECT_EQ(kept.rgba.size(), whole.rgba.size());
     if (kept.rgba.size() != whole.rgba.size()) break;
@@ -70,13 +84,15 @@ TEST(RetainedFrame, EveryFrameDrawnWhereItChangedEqualsItDrawnWhole) {
 }
 
 // As in the window: pictures drawn on a thread of their own arrive as new textures, and each
-// is drawn over nothing it hides.
+// is drawn over nothing it hides: copied where it shows its texels one to a pixel, with the
+// overlay over the scene drawn after it.
 TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHideWhatIsUnder) {
   AppOptions o = test_options("reacher", 20);
   o.picture_context = es::studio::testing::headless_picture_context();
   const Shares s = every_frame_equals_it_drawn_whole(std::move(o), 4);
   EXPECT_GT(s.partial, 5);
   EXPECT_GE(s.covered, 4);
+  EXPECT_GE(s.copied, 4);
 }
 
 // The panels take new snapshots at most every live_redraw_interval (App::frame), so numbers do

@@ -11,16 +11,17 @@ bool whole_pixels(float v) {
   return std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e6f;
 }
 
-// The pixels a command covers if it is one opaque quad, else an empty rectangle.
-PixelRect covered(const ImDrawList& list, const ImDrawCmd& cmd) {
+// The cover a command is if it is one opaque quad; else its rectangle is empty.
+OpaqueCover covered(const ImDrawList& list, const ImDrawCmd& cmd) {
   if (cmd.UserCallback || cmd.ElemCount != 6) return {};
   const ImVec4& clip = cmd.ClipRect;
   if (!whole_pixels(clip.x) || !whole_pixels(clip.y) || !whole_pixels(clip.z) || !whole_pixels(clip.w)) return {};
-  ImVec2 v[6];
+  ImVec2 v[6], uv[6];
   for (int k = 0; k < 6; ++k) {
     const ImDrawVert& d = list.VtxBuffer[cmd.VtxOffset + list.IdxBuffer[cmd.IdxOffset + k]];
     if ((d.col >> IM_COL32_A_SHIFT & 0xFF) != 0xFF || !std::isfinite(d.pos.x) || !std::isfinite(d.pos.y)) return {};
     v[k] = d.pos;
+    uv[k] = d.uv;
   }
   float x0 = v[0].x, x1 = x0, y0 = v[0].y, y1 = y0;
   for (const ImVec2& p : v)
@@ -39,14 +40,29 @@ PixelRect covered(const ImDrawList& list, const ImDrawCmd& cmd) {
     left_out[t] = __builtin_ctz(~corners & 0xF);
   }
   if ((left_out[0] ^ left_out[1]) != 3) return {};
+  OpaqueCover c;
   // Pixel i's centre i + 0.5 lies strictly inside [x0, x1] for ceil(x0) <= i < floor(x1): drawn
   // whatever the rasteriser's rule for centres on an edge.
   const auto px = [](float f) { return static_cast<int>(std::clamp(f, -1e6f, 1e6f)); };
   const PixelRect box{px(std::ceil(x0)), px(std::ceil(y0)), px(std::floor(x1)), px(std::floor(y1))};
-  return box.intersected({px(clip.x), px(clip.y), px(clip.z), px(clip.w)});
+  c.rect = box.intersected({px(clip.x), px(clip.y), px(clip.z), px(clip.w)});
+  c.texture = cmd.TextureId;
+  c.quad_min = ImVec2(x0, y0);
+  c.quad_max = ImVec2(x1, y1);
+  c.whole_texture = true;
+  for (int k = 0; k < 6; ++k) {
+    c.whole_texture =
+        c.whole_texture && uv[k].x == (v[k].x == x1 ? 1.0f : 0.0f) && uv[k].y == (v[k].y == y1 ? 1.0f : 0.0f);
+  }
+  return c;
 }
 
 }  // namespace
+
+bool OpaqueCover::one_texel_per_pixel(int width, int height) const {
+  return whole_texture && whole_pixels(quad_min.x) && whole_pixels(quad_min.y) &&
+         quad_max.x - quad_min.x == static_cast<float>(width) && quad_max.y - quad_min.y == static_cast<float>(height);
+}
 
 std::vector<OpaqueCover> find_covers(const ImDrawData& frame, const std::function<bool(ImTextureID)>& opaque) {
   std::vector<OpaqueCover> covers;
@@ -55,8 +71,9 @@ std::vector<OpaqueCover> find_covers(const ImDrawData& frame, const std::functio
     const ImDrawList& list = *frame.CmdLists[l];
     for (const ImDrawCmd& cmd : list.CmdBuffer) {
       if (cmd.TextureId && opaque(cmd.TextureId)) {
-        const PixelRect r = covered(list, cmd);
-        if (!r.empty()) covers.push_back({index, r});
+        OpaqueCover c = covered(list, cmd);
+        c.command = index;
+        if (!c.rect.empty()) covers.push_back(c);
       }
       ++index;
     }
@@ -89,7 +106,7 @@ std::vector<DrawPass> plan_passes(const std::vector<PixelRect>& damage, const st
       passes.push_back({p.rect, 0, true});
       continue;
     }
-    passes.push_back({hidden, covers[k].command, false});
+    passes.push_back({hidden, covers[k].command, false, static_cast<std::ptrdiff_t>(k)});
     // What is left above, below, left and right of it; the covers after k do not overlap it.
     const PixelRect& r = p.rect;
     todo.push_back({{r.x0, r.y0, r.x1, hidden.y0}, k});

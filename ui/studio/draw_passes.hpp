@@ -5,7 +5,8 @@
 // pixels a frame redraws (the scene, the outcomes and the curves: over half of a 1280x720 window
 // whenever they all arrive). RetainedFrame (retained_frame.hpp) splits each damaged rectangle
 // into passes: where a cover lies, from the cover's command on and without clearing first (the
-// cover writes every pixel); around it, everything.
+// cover writes every pixel); around it, everything. Where a cover shows its texture one texel
+// to a pixel, RetainedFrame blits its texels instead of drawing its command.
 //
 // Why that is exact: ImGui blends each triangle over what is there (source alpha, one minus
 // source alpha). A texel of alpha 1 under a vertex colour of alpha 1 replaces the pixel whatever
@@ -21,17 +22,27 @@
 namespace es::studio {
 
 // A command that is one opaque quad: its index in draw order (over all the lists, the order
-// RetainedFrame walks them) and the pixels whose centres it covers, within its clip rectangle.
+// RetainedFrame walks them) and the pixels whose centres it covers, within its clip rectangle;
+// then its texture and where its corners lie, for a copy of its texels in place of shading them.
 struct OpaqueCover {
   std::size_t command = 0;
   PixelRect rect;
+  ImTextureID texture = nullptr;
+  ImVec2 quad_min{}, quad_max{};  // the quad's corners (display pixels)
+  bool whole_texture = false;     // texture coordinates (0, 0) at quad_min to (1, 1) at quad_max
+  // Whether the quad shows a texture of `width` x `height` texels at its own size, texel (i, j)
+  // on pixel (quad_min.x + i, quad_min.y + j) (row 0 at the top): then a copy of texels is the
+  // same as shading them (nearest or linear, each pixel's centre falls on its texel's).
+  bool one_texel_per_pixel(int width, int height) const;
 };
 
-// One pass: `rect` cleared (if `clear`) and drawn by the commands from `first` on.
+// One pass: `rect` cleared (if `clear`) and drawn by the commands from `first` on. A pass over a
+// cover says which (an index into the covers planned with), and its `first` is that cover's.
 struct DrawPass {
   PixelRect rect;
   std::size_t first = 0;
   bool clear = true;
+  std::ptrdiff_t cover = -1;
 };
 
 // The commands of `frame` that are covers: one axis-aligned quad (two triangles, ImGui::Image's

@@ -3,6 +3,9 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <optional>
 
 #include "ui/gl/gl.hpp"
 #include "ui/studio/draw_passes.hpp"
@@ -16,6 +19,37 @@ template <class F>
 void each_command(ImDrawData& frame, F&& f) {
   for (int l = 0; l < frame.CmdListsCount; ++l) {
     for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) f(c);
+  }
+}
+
+// Where each command can draw: its clip rectangle within its triangles' bounding box, widened to
+// whole pixels (a triangle shades only pixels whose centres it covers, inside that box). A pass
+// draws only the commands that reach into it: a clip rectangle is a whole window's, so without
+// this every command of a window reaches every pass over it, each a draw call whose vertices
+// llvmpipe processes on the UI thread, and a picture copied (ViewCanvas::copy_source) with
+// only its window's text below it would still need a pass over it.
+void reaches(const ImDrawData& frame, std::vector<ImVec4>& reach) {
+  reach.clear();
+  for (int l = 0; l < frame.CmdListsCount; ++l) {
+    const ImDrawList& list = *frame.CmdLists[l];
+    for (const ImDrawCmd& c : list.CmdBuffer) {
+      ImVec4 r = c.ClipRect;
+      if (!c.UserCallback && c.ElemCount > 0) {
+        float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX;
+        bool finite = true;  // else the clip rectangle stands: what a NaN corner draws is the driver's
+        for (unsigned e = 0; e < c.ElemCount && finite; ++e) {
+          const ImVec2& p =
+              list.VtxBuffer[static_cast<int>(c.VtxOffset + list.IdxBuffer[static_cast<int>(c.IdxOffset + e)])].pos;
+          finite = std::isfinite(p.x) && std::isfinite(p.y);
+          x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+        }
+        if (finite) {
+          r = ImVec4(std::max(r.x, std::floor(x0)), std::max(r.y, std::floor(y0)), std::min(r.z, std::ceil(x1)),
+                     std::min(r.w, std::ceil(y1)));
+        }
+      }
+      reach.push_back(r);
+    }
   }
 }
 
@@ -48,39 +82,74 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   for (const PixelRect& r : rects) shaded += r.area();
   last_share_ = static_cast<double>(shaded) / (std::int64_t{w} * h);
   last_covered_share_ = 0.0;
+  last_copied_share_ = 0.0;
   if (rects.empty()) return false;
 
   clips_.clear();
   each_command(frame, [&](const ImDrawCmd& c) { clips_.push_back(c.ClipRect); });
+  reaches(frame, reach_);
   // (The covers are in display pixels too.)
-  const std::vector<DrawPass> passes =
-      plan_passes(rects, scaled ? std::vector<OpaqueCover>{} : find_covers(frame, ViewCanvas::shows_opaque));
-  std::int64_t covered = 0;
-  for (const DrawPass& pass : passes) covered += pass.first > 0 ? pass.rect.area() : 0;
+  const std::vector<OpaqueCover> covers =
+      scaled ? std::vector<OpaqueCover>{} : find_covers(frame, ViewCanvas::shows_opaque);
+  const std::vector<DrawPass> passes = plan_passes(rects, covers);
+  std::int64_t covered = 0, copied = 0;
+  for (const DrawPass& pass : passes) covered += pass.cover >= 0 ? pass.rect.area() : 0;
   last_covered_share_ = static_cast<double>(covered) / (std::int64_t{w} * h);
+  const GLuint target = kept_ ? kept_->framebuffer() : 0;
   if (kept_) {
     kept_->bind();
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, w, h);
   }
-  glClearColor(clear.x, clear.y, clear.z, clear.w);
-  glEnable(GL_SCISSOR_TEST);
-  for (const DrawPass& pass : passes) {
+  // Where a cover shows its texture one texel to a pixel, its part of the pass is a blit of
+  // texels (nearest, no blending) instead of ImGui's textured quad, which under llvmpipe blends
+  // each pixel over what is there, reading it first; the same bytes, as the cover is opaque. The
+  // pass then draws only what lies over the picture, if anything does.
+  glDisable(GL_SCISSOR_TEST);  // a blit is scissored too
+  std::vector<std::size_t> first_drawn(passes.size());
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    const DrawPass& pass = passes[i];
+    first_drawn[i] = pass.first;
+    if (pass.cover < 0) continue;
+    const OpaqueCover& cover = covers[static_cast<std::size_t>(pass.cover)];
+    const std::optional<ViewCanvas::CopySource> source = ViewCanvas::copy_source(cover.texture);
+    if (!source || !cover.one_texel_per_pixel(source->width, source->height)) continue;
     const PixelRect r = pass.rect.intersected({0, 0, w, h});
     if (r.empty()) continue;
+    const int tx = r.x0 - static_cast<int>(cover.quad_min.x), ty = r.y0 - static_cast<int>(cover.quad_min.y);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source->framebuffer);
+    // The texture's row 0 is the picture's top, the framebuffer's GL row 0 its bottom.
+    glBlitFramebuffer(tx, ty, tx + r.x1 - r.x0, ty + r.y1 - r.y0, r.x0, h - r.y0, r.x1, h - r.y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    first_drawn[i] = pass.first + 1;
+    copied += r.area();
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  last_copied_share_ = static_cast<double>(copied) / (std::int64_t{w} * h);
+  glClearColor(clear.x, clear.y, clear.z, clear.w);
+  glEnable(GL_SCISSOR_TEST);
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    const DrawPass& pass = passes[i];
+    const PixelRect r = pass.rect.intersected({0, 0, w, h});
+    if (r.empty()) continue;
+    std::size_t k = 0;
+    bool any = false;
+    each_command(frame, [&](ImDrawCmd& c) {
+      const ImVec4& reach = reach_[k];
+      // An empty rectangle is skipped by the backend (no draw call at all): the commands a
+      // cover hides, and those that draw nothing in the pass.
+      c.ClipRect =
+          k++ < first_drawn[i]
+              ? ImVec4(0, 0, 0, 0)
+              : ImVec4(std::max(reach.x, static_cast<float>(r.x0)), std::max(reach.y, static_cast<float>(r.y0)),
+                       std::min(reach.z, static_cast<float>(r.x1)), std::min(reach.w, static_cast<float>(r.y1)));
+      any = any || (c.ClipRect.z > c.ClipRect.x && c.ClipRect.w > c.ClipRect.y);
+    });
+    // A copied picture with nothing over it needs no pass (each uploads every list's vertices).
+    if (!pass.clear && !any) continue;
     glScissor(r.x0, h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
     if (pass.clear) glClear(GL_COLOR_BUFFER_BIT);
-    std::size_t k = 0;
-    each_command(frame, [&](ImDrawCmd& c) {
-      const ImVec4& own = clips_[k];
-      // An empty rectangle is skipped by the backend (no draw call at all): the commands a
-      // cover hides, and those outside the pass.
-      c.ClipRect = k++ < pass.first
-                       ? ImVec4(0, 0, 0, 0)
-                       : ImVec4(std::max(own.x, static_cast<float>(r.x0)), std::max(own.y, static_cast<float>(r.y0)),
-                                std::min(own.z, static_cast<float>(r.x1)), std::min(own.w, static_cast<float>(r.y1)));
-    });
     ImGui_ImplOpenGL3_RenderDrawData(&frame);
     glEnable(GL_SCISSOR_TEST);  // the backend restores the state it found (set above)
   }

@@ -47,6 +47,9 @@ class RetainedFrame {
   // The share of the frame's pixels the last draw() drew from an opaque picture on, skipping
   // what it hides (draw_passes.hpp).
   double last_covered_share() const { return last_covered_share_; }
+  // The share of the frame's pixels the last draw() copied from a picture's texture instead of
+  // shading them (ViewCanvas::copy_source).
+  double last_copied_share() const { return last_copied_share_; }
 
  private:
   bool redraw_all_;
@@ -57,8 +60,10 @@ class RetainedFrame {
   int width_ = 0, height_ = 0;
   std::uint64_t in_place_redraws_ = 0;
   std::vector<ImVec4> clips_;  // the commands' own clip rectangles, restored after drawing
+  std::vector<ImVec4> reach_;  // where each command can draw (reaches() in the .cpp)
   double last_share_ = 1.0;
   double last_covered_share_ = 0.0;
+  double last_copied_share_ = 0.0;
 };
 
 }  // namespace es::studio

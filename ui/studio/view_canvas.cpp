@@ -28,19 +28,33 @@ ViewCanvas::ViewCanvas(int samples) : samples_(samples) {
   live_canvases().push_back(this);
 }
 
+const ViewCanvas::Uploaded* ViewCanvas::uploaded(ImTextureID texture) {
+  for (const ViewCanvas* c : live_canvases()) {
+    for (const Uploaded& u : c->uploaded_) {
+      if (u.texture && texture_id(u.texture) == texture) return &u;
+    }
+  }
+  return nullptr;
+}
+
 bool ViewCanvas::shows_opaque(ImTextureID texture) {
   for (const ViewCanvas* c : live_canvases()) {
     if (c->target_ && texture_id(c->target_->texture()) == texture) return true;
-    for (const Uploaded& u : c->uploaded_) {
-      if (u.texture && texture_id(u.texture) == texture) return u.opaque;
-    }
   }
-  return false;
+  const Uploaded* u = uploaded(texture);
+  return u && u->opaque;
+}
+
+std::optional<ViewCanvas::CopySource> ViewCanvas::copy_source(ImTextureID texture) {
+  const Uploaded* u = uploaded(texture);
+  if (!u || !u->opaque || !u->framebuffer) return std::nullopt;
+  return CopySource{u->framebuffer, u->width, u->height};
 }
 
 ViewCanvas::~ViewCanvas() {
   std::erase(live_canvases(), this);
   for (Uploaded& u : uploaded_) {
+    if (u.framebuffer) glDeleteFramebuffers(1, &u.framebuffer);
     if (u.texture) glDeleteTextures(1, &u.texture);
   }
 }
@@ -121,6 +135,13 @@ void ViewCanvas::take_finished() {
     // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    if (!u.framebuffer) glGenFramebuffers(1, &u.framebuffer);
+    // Bound for reading only, and the binding put back: the window's framebuffer is drawn next.
+    GLint read = 0;
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, u.framebuffer);
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, u.texture, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
   }
   u.opaque = p->opaque;
   shown_ = std::move(p->image);

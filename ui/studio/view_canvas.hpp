@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "ui/draw/debug_draw.hpp"
 #include "ui/gl/frame_target.hpp"
@@ -72,6 +73,14 @@ class ViewCanvas {
   // over one. One from the picture thread says so itself (PictureThread::Picture::opaque).
   // The UI thread's GL names: call it there only.
   static bool shows_opaque(ImTextureID texture);
+  // A framebuffer holding `texture` as its colour, for glBlitFramebuffer, if the texture is an
+  // opaque picture from the picture thread (its row 0 the picture's top). The UI thread's GL
+  // names: call it there only.
+  struct CopySource {
+    unsigned framebuffer = 0;
+    int width = 0, height = 0;
+  };
+  static std::optional<CopySource> copy_source(ImTextureID texture);
   // Whether a finished picture can be shown.
   bool ready() const { return target_ != nullptr || shown_.width > 0; }
   ui::Image read_pixels() const;
@@ -91,10 +100,13 @@ class ViewCanvas {
   PictureThread* pictures_ = nullptr;
   struct Uploaded {
     unsigned texture = 0;
+    unsigned framebuffer = 0;  // the texture as its colour (copy_source)
     int width = 0, height = 0;
     bool opaque = false;
   };
-  Uploaded uploaded_[2];  // from the picture thread: its pictures, uploaded in turn
+  Uploaded uploaded_[2];
+  static const Uploaded* uploaded(ImTextureID texture);  // of the canvases alive, or null  // from the picture thread:
+                                                         // its pictures, uploaded in turn
   int shown_index_ = 0;
   ui::Image shown_;  // the last one, kept for read_pixels()
   int asked_w_ = 0, asked_h_ = 0;
