@@ -81,11 +81,11 @@ void add_polyline(DrawList& dl, const std::vector<P>& p, Color c, float width, b
   if (p.size() < 2) return;
   const Layer& l = dl.layer();
   Eigen::Vector3f kept = lift(p.front());
-  Eigen::Vector2f kept_px;
+  Eigen::Vector2f kept_px = Eigen::Vector2f::Zero();  // (read only while on screen)
   bool kept_on_screen = layer_pixel(l, kept, kept_px);
   for (std::size_t i = 1; i < p.size(); ++i) {
     const Eigen::Vector3f q = lift(p[i]);
-    Eigen::Vector2f q_px;
+    Eigen::Vector2f q_px = Eigen::Vector2f::Zero();  // left alone off screen, and copied
     const bool on_screen = layer_pixel(l, q, q_px);
     const bool last = i + 1 == p.size();
     if (!last && on_screen && kept_on_screen && (q_px - kept_px).norm() < kMinPolylineStep) continue;
