@@ -3,8 +3,6 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
-#include <cfloat>
-#include <cmath>
 #include <optional>
 
 #include "ui/gl/gl.hpp"
@@ -12,48 +10,6 @@
 #include "ui/studio/view_canvas.hpp"
 
 namespace es::studio {
-
-namespace {
-
-template <class F>
-void each_command(ImDrawData& frame, F&& f) {
-  for (int l = 0; l < frame.CmdListsCount; ++l) {
-    for (ImDrawCmd& c : frame.CmdLists[l]->CmdBuffer) f(c);
-  }
-}
-
-// Where each command can draw: its clip rectangle within its triangles' bounding box, widened to
-// whole pixels (a triangle shades only pixels whose centres it covers, inside that box). A pass
-// draws only the commands that reach into it: a clip rectangle is a whole window's, so without
-// this every command of a window reaches every pass over it, each a draw call whose vertices
-// llvmpipe processes on the UI thread, and a picture copied (ViewCanvas::copy_source) with
-// only its window's text below it would still need a pass over it.
-void reaches(const ImDrawData& frame, std::vector<ImVec4>& reach) {
-  reach.clear();
-  for (int l = 0; l < frame.CmdListsCount; ++l) {
-    const ImDrawList& list = *frame.CmdLists[l];
-    for (const ImDrawCmd& c : list.CmdBuffer) {
-      ImVec4 r = c.ClipRect;
-      if (!c.UserCallback && c.ElemCount > 0) {
-        float x0 = FLT_MAX, y0 = FLT_MAX, x1 = -FLT_MAX, y1 = -FLT_MAX;
-        bool finite = true;  // else the clip rectangle stands: what a NaN corner draws is the driver's
-        for (unsigned e = 0; e < c.ElemCount && finite; ++e) {
-          const ImVec2& p =
-              list.VtxBuffer[static_cast<int>(c.VtxOffset + list.IdxBuffer[static_cast<int>(c.IdxOffset + e)])].pos;
-          finite = std::isfinite(p.x) && std::isfinite(p.y);
-          x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-        }
-        if (finite) {
-          r = ImVec4(std::max(r.x, std::floor(x0)), std::max(r.y, std::floor(y0)), std::min(r.z, std::ceil(x1)),
-                     std::min(r.w, std::ceil(y1)));
-        }
-      }
-      reach.push_back(r);
-    }
-  }
-}
-
-}  // namespace
 
 bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   const int w = static_cast<int>(frame.DisplaySize.x * frame.FramebufferScale.x);
@@ -85,9 +41,7 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   last_copied_share_ = 0.0;
   if (rects.empty()) return false;
 
-  clips_.clear();
-  each_command(frame, [&](const ImDrawCmd& c) { clips_.push_back(c.ClipRect); });
-  reaches(frame, reach_);
+  triangles_.measure(frame);
   // (The covers are in display pixels too.)
   const std::vector<OpaqueCover> covers =
       scaled ? std::vector<OpaqueCover>{} : find_covers(frame, ViewCanvas::shows_opaque);
@@ -133,19 +87,9 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
     const DrawPass& pass = passes[i];
     const PixelRect r = pass.rect.intersected({0, 0, w, h});
     if (r.empty()) continue;
-    std::size_t k = 0;
-    bool any = false;
-    each_command(frame, [&](ImDrawCmd& c) {
-      const ImVec4& reach = reach_[k];
-      // An empty rectangle is skipped by the backend (no draw call at all): the commands a
-      // cover hides, and those that draw nothing in the pass.
-      c.ClipRect =
-          k++ < first_drawn[i]
-              ? ImVec4(0, 0, 0, 0)
-              : ImVec4(std::max(reach.x, static_cast<float>(r.x0)), std::max(reach.y, static_cast<float>(r.y0)),
-                       std::min(reach.z, static_cast<float>(r.x1)), std::min(reach.w, static_cast<float>(r.y1)));
-      any = any || (c.ClipRect.z > c.ClipRect.x && c.ClipRect.w > c.ClipRect.y);
-    });
+    // Only what can shade a pixel here: no draw call for the commands a cover hides (or a blit
+    // drew) and those with no triangle in the pass.
+    const bool any = triangles_.select(frame, r, first_drawn[i]);
     // A copied picture with nothing over it needs no pass (each uploads every list's vertices).
     if (!pass.clear && !any) continue;
     glScissor(r.x0, h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
@@ -153,8 +97,7 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
     ImGui_ImplOpenGL3_RenderDrawData(&frame);
     glEnable(GL_SCISSOR_TEST);  // the backend restores the state it found (set above)
   }
-  std::size_t k = 0;
-  each_command(frame, [&](ImDrawCmd& c) { c.ClipRect = clips_[k++]; });
+  triangles_.restore(frame);
   glDisable(GL_SCISSOR_TEST);
   return true;
 }

@@ -13,6 +13,7 @@
 
 #include "ui/gl/frame_target.hpp"
 #include "ui/studio/frame_damage.hpp"
+#include "ui/studio/pass_triangles.hpp"
 
 namespace es::studio {
 
@@ -59,8 +60,7 @@ class RetainedFrame {
   std::unique_ptr<ui::FrameTarget> kept_;  // KeptIn::own_framebuffer
   int width_ = 0, height_ = 0;
   std::uint64_t in_place_redraws_ = 0;
-  std::vector<ImVec4> clips_;  // the commands' own clip rectangles, restored after drawing
-  std::vector<ImVec4> reach_;  // where each command can draw (reaches() in the .cpp)
+  PassTriangles triangles_;  // each pass's triangles, ImGui's own put back after the last
   double last_share_ = 1.0;
   double last_covered_share_ = 0.0;
   double last_copied_share_ = 0.0;
