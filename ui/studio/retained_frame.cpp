@@ -2,7 +2,6 @@
 
 #include <imgui_impl_opengl3.h>
 
-#include <algorithm>
 #include <optional>
 
 #include "ui/gl/gl.hpp"

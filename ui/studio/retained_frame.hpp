@@ -1,10 +1,12 @@
 #pragma once
 // The window's frame kept between frames: ImGui's draw data is drawn only where FrameDamage finds
 // the frame differs from the last (frame_damage.hpp says why that is exact), skipping what an
-// opaque picture hides (draw_passes.hpp), into a framebuffer of the window's size then copied
-// whole into the back buffer, or into the back buffer itself where the platform copies the
-// changed rectangles to the screen (KeptIn). Under llvmpipe every pixel shaded is CPU time, and a
-// frame with the mouse moving over the scene changes a few percent of them.
+// opaque picture hides (draw_passes.hpp), blitting a picture shown at its own size, each pass
+// given only the triangles that meet it (pass_triangles.hpp). It is drawn into a framebuffer of
+// the window's size then copied whole into the back buffer, or into the back buffer itself
+// where the platform copies the changed rectangles to the screen (KeptIn). Under llvmpipe every
+// pixel shaded is CPU time, and a frame with the mouse moving over the scene changes a few
+// percent of them.
 #include <imgui.h>
 
 #include <cstdint>
