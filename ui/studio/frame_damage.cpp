@@ -61,6 +61,11 @@ void add_rect(std::vector<PixelRect>& rects, const PixelRect& r) {
 
 }  // namespace
 
+PixelRect triangle_pixels(const ImVec2& a, const ImVec2& b, const ImVec2& c) {
+  return {floor_px(std::min({a.x, b.x, c.x})), floor_px(std::min({a.y, b.y, c.y})), ceil_px(std::max({a.x, b.x, c.x})),
+          ceil_px(std::max({a.y, b.y, c.y}))};
+}
+
 bool FrameDamage::flatten(const ImDrawList& list, std::vector<Triangle>& out) {
   out.clear();
   for (const ImDrawCmd& cmd : list.CmdBuffer) {
@@ -76,14 +81,9 @@ bool FrameDamage::flatten(const ImDrawList& list, std::vector<Triangle>& out) {
 }
 
 void FrameDamage::add(std::vector<PixelRect>& rects, const Triangle& t) const {
-  float x0 = t.v[0].pos.x, x1 = x0, y0 = t.v[0].pos.y, y1 = y0;
-  for (int k = 1; k < 3; ++k) {
-    x0 = std::min(x0, t.v[k].pos.x), x1 = std::max(x1, t.v[k].pos.x);
-    y0 = std::min(y0, t.v[k].pos.y), y1 = std::max(y1, t.v[k].pos.y);
-  }
-  // A pixel is drawn when its centre is inside: within [floor(min), ceil(max)); one pixel more
-  // on each side against rounding in the rasteriser's fixed point.
-  const PixelRect box{floor_px(x0) - 1, floor_px(y0) - 1, ceil_px(x1) + 1, ceil_px(y1) + 1};
+  // One pixel more on each side against rounding in the rasteriser's fixed point.
+  const PixelRect shaded = triangle_pixels(t.v[0].pos, t.v[1].pos, t.v[2].pos);
+  const PixelRect box{shaded.x0 - 1, shaded.y0 - 1, shaded.x1 + 1, shaded.y1 + 1};
   const PixelRect clip{floor_px(t.clip.x), floor_px(t.clip.y), ceil_px(t.clip.z), ceil_px(t.clip.w)};
   add_rect(rects, box.intersected(clip).intersected(PixelRect{0, 0, width_, height_}));
 }

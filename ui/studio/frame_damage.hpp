@@ -32,6 +32,11 @@ struct PixelRect {
   bool operator==(const PixelRect&) const = default;
 };
 
+// The pixels a triangle with corners `a`, `b`, `c` can shade: a pixel is drawn when its centre is
+// inside, so within [floor(min), ceil(max)) of its corners (clamped to +-1e6 so that huge values
+// cannot overflow an int; a NaN coordinate counts as 0, callers that care test first).
+PixelRect triangle_pixels(const ImVec2& a, const ImVec2& b, const ImVec2& c);
+
 class FrameDamage {
  public:
   // At most this many rectangles: more are merged (the pair whose union adds the fewest pixels).

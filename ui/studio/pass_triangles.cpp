@@ -1,7 +1,6 @@
 #include "ui/studio/pass_triangles.hpp"
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
 
 namespace es::studio {
@@ -17,17 +16,17 @@ void PassTriangles::measure(const ImDrawData& frame) {
       own_commands_.push_back(c);
       if (c.UserCallback) continue;
       for (unsigned t = 0; t + 3 <= c.ElemCount; t += 3) {
-        Box b{FLT_MAX, FLT_MAX, -FLT_MAX, -FLT_MAX};
+        ImVec2 p[3];
         bool finite = true;
         for (unsigned k = 0; k < 3; ++k) {
-          const ImVec2& p =
+          p[k] =
               list.VtxBuffer[static_cast<int>(c.VtxOffset + list.IdxBuffer[static_cast<int>(c.IdxOffset + t + k)])].pos;
-          finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
-          b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+          finite = finite && std::isfinite(p[k].x) && std::isfinite(p[k].y);
         }
         // What a non-finite corner draws is the driver's: such a triangle is kept in every pass.
-        boxes_.push_back(finite ? Box{std::floor(b.x0), std::floor(b.y0), std::ceil(b.x1), std::ceil(b.y1)}
-                                : Box{-FLT_MAX, -FLT_MAX, FLT_MAX, FLT_MAX});
+        constexpr int kEverywhere = 1 << 29;
+        boxes_.push_back(finite ? triangle_pixels(p[0], p[1], p[2])
+                                : PixelRect{-kEverywhere, -kEverywhere, kEverywhere, kEverywhere});
       }
     }
   }
@@ -64,7 +63,7 @@ bool PassTriangles::select(ImDrawData& frame, const PixelRect& rect, std::size_t
       if (k >= first && clip.z > clip.x && clip.w > clip.y) {
         std::size_t b = first_box_[k];
         for (unsigned t = 0; t + 3 <= own.ElemCount; t += 3, ++b) {
-          const Box& box = boxes_[b];
+          const PixelRect& box = boxes_[b];
           if (box.x1 <= clip.x || box.x0 >= clip.z || box.y1 <= clip.y || box.y0 >= clip.w) continue;
           for (unsigned e = t; e < t + 3; ++e) picked.push_back(list.IdxBuffer[static_cast<int>(own.IdxOffset + e)]);
         }

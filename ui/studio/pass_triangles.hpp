@@ -28,11 +28,9 @@ class PassTriangles {
   void restore(ImDrawData& frame);
 
  private:
-  struct Box {
-    float x0, y0, x1, y1;  // whole pixels; a triangle with a non-finite corner meets everything
-  };
   void put_back_indices(ImDrawData& frame);
-  std::vector<Box> boxes_;                   // every triangle's, list after list
+  // Every triangle's pixels (triangle_pixels), list after list; with a non-finite corner, all.
+  std::vector<PixelRect> boxes_;
   std::vector<std::size_t> first_box_;       // per command: its first triangle's box
   std::vector<ImDrawCmd> own_commands_;      // per command, as ImGui made it
   std::vector<ImVector<ImDrawIdx>> picked_;  // per list: the pass's indices, or (swapped) its own

@@ -44,7 +44,8 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   // (The covers are in display pixels too.)
   const std::vector<OpaqueCover> covers =
       scaled ? std::vector<OpaqueCover>{} : find_covers(frame, ViewCanvas::shows_opaque);
-  const std::vector<DrawPass> passes = plan_passes(rects, covers);
+  std::vector<DrawPass> passes = plan_passes(rects, covers);
+  for (DrawPass& pass : passes) pass.rect = pass.rect.intersected({0, 0, w, h});
   std::int64_t covered = 0, copied = 0;
   for (const DrawPass& pass : passes) covered += pass.cover >= 0 ? pass.rect.area() : 0;
   last_covered_share_ = static_cast<double>(covered) / (std::int64_t{w} * h);
@@ -67,9 +68,8 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
     if (pass.cover < 0) continue;
     const OpaqueCover& cover = covers[static_cast<std::size_t>(pass.cover)];
     const std::optional<ViewCanvas::CopySource> source = ViewCanvas::copy_source(cover.texture);
-    if (!source || !cover.one_texel_per_pixel(source->width, source->height)) continue;
-    const PixelRect r = pass.rect.intersected({0, 0, w, h});
-    if (r.empty()) continue;
+    const PixelRect& r = pass.rect;
+    if (r.empty() || !source || !cover.one_texel_per_pixel(source->width, source->height)) continue;
     const int tx = r.x0 - static_cast<int>(cover.quad_min.x), ty = r.y0 - static_cast<int>(cover.quad_min.y);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, source->framebuffer);
     // The texture's row 0 is the picture's top, the framebuffer's GL row 0 its bottom.
@@ -84,7 +84,7 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   glEnable(GL_SCISSOR_TEST);
   for (std::size_t i = 0; i < passes.size(); ++i) {
     const DrawPass& pass = passes[i];
-    const PixelRect r = pass.rect.intersected({0, 0, w, h});
+    const PixelRect& r = pass.rect;
     if (r.empty()) continue;
     // Only what can shade a pixel here: no draw call for the commands a cover hides (or a blit
     // drew) and those with no triangle in the pass.
