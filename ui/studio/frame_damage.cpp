@@ -88,6 +88,69 @@ void FrameDamage::add(std::vector<PixelRect>& rects, const Triangle& t) const {
   add_rect(rects, box.intersected(clip).intersected(PixelRect{0, 0, width_, height_}));
 }
 
+bool FrameDamage::same_triangle(const Triangle& p, const Triangle& q) {
+  return p.texture == q.texture && same_clip(p.clip, q.clip) && same(p.v, q.v);
+}
+
+void FrameDamage::add_changed(std::vector<PixelRect>& rects, const std::vector<Triangle>& a,
+                              const std::vector<Triangle>& b) {
+  // What precedes and follows every change: compared first, as most lists are unchanged.
+  std::size_t prefix = 0;
+  while (prefix < a.size() && prefix < b.size() && same_triangle(a[prefix], b[prefix])) ++prefix;
+  std::size_t suffix = 0;
+  while (suffix < a.size() - prefix && suffix < b.size() - prefix &&
+         same_triangle(a[a.size() - 1 - suffix], b[b.size() - 1 - suffix]))
+    ++suffix;
+  const std::size_t end_a = a.size() - suffix, end_b = b.size() - suffix;
+  // Between them, a walk that pairs equal triangles in order: after a change it looks for the
+  // nearest place, at most kResyncReach triangles on in either frame, where kResyncRun triangles
+  // agree again (a number that grew by a glyph shifts what follows it by two triangles), and
+  // takes what it skipped as changed. Any pairing of equal triangles in order keeps the damage
+  // exact (see the header); a closer one only makes it smaller. The search is bounded: past
+  // kResyncBudget candidate places per triangle between prefix and suffix (and a few searches
+  // more), the rest is taken as changed, so a list that changed whole costs a few comparisons a
+  // triangle, not a minimal diff's quadratic worst case (dtl's O(NP) allocates a path entry per
+  // step as well).
+  std::size_t i = prefix, j = prefix;
+  const std::size_t middle = (end_a - prefix) + (end_b - prefix);
+  std::size_t budget = kResyncBudget * middle + 4 * kResyncReach * kResyncReach;
+  const auto run_agrees = [&](std::size_t x, std::size_t y) {
+    for (std::size_t r = 0; r < kResyncRun; ++r, ++x, ++y) {
+      if (x >= a.size() || y >= b.size()) return x >= a.size() && y >= b.size();  // both ended
+      if (!same_triangle(a[x], b[y])) return false;
+    }
+    return true;
+  };
+  while (i < end_a && j < end_b) {
+    if (same_triangle(a[i], b[j])) {
+      ++i, ++j;
+      continue;
+    }
+    // The nearest place again in step, by the triangles skipped in both frames together. None
+    // within reach: a long change, whose first stretch is taken as changed before looking again.
+    std::size_t skip_a = std::min(kResyncReach / 2, end_a - i), skip_b = std::min(kResyncReach / 2, end_b - j);
+    bool found = false;
+    for (std::size_t skipped = 1; skipped <= 2 * kResyncReach && !found && budget > 0; ++skipped) {
+      for (std::size_t da = skipped > kResyncReach ? skipped - kResyncReach : 0;
+           da <= std::min(skipped, kResyncReach) && budget > 0; ++da) {
+        const std::size_t db = skipped - da;
+        if (i + da >= end_a || j + db >= end_b) continue;  // past a change's end: the walk's end
+        --budget, ++resync_checks_;
+        if (run_agrees(i + da, j + db)) {
+          skip_a = da, skip_b = db, found = true;
+          break;
+        }
+      }
+    }
+    if (budget == 0) break;
+    for (std::size_t k = 0; k < skip_a; ++k) add(rects, a[i + k]);
+    for (std::size_t k = 0; k < skip_b; ++k) add(rects, b[j + k]);
+    i += skip_a, j += skip_b;
+  }
+  for (; i < end_a; ++i) add(rects, a[i]);
+  for (; j < end_b; ++j) add(rects, b[j]);
+}
+
 std::vector<PixelRect> FrameDamage::compare(const ImDrawData& frame) {
   const int w = static_cast<int>(frame.DisplaySize.x), h = static_cast<int>(frame.DisplaySize.y);
   const PixelRect all{0, 0, w, h};
@@ -103,29 +166,10 @@ std::vector<PixelRect> FrameDamage::compare(const ImDrawData& frame) {
   width_ = w;
   height_ = h;
   std::vector<PixelRect> rects;
+  resync_checks_ = 0;
   if (!whole) {
     for (std::size_t i = 0; i < now.size(); ++i) {
-      const std::vector<Triangle>& a = last_[i].triangles;
-      const std::vector<Triangle>& b = now[i].triangles;
-      const auto equal = [](const Triangle& p, const Triangle& q) {
-        return p.texture == q.texture && same_clip(p.clip, q.clip) && same(p.v, q.v);
-      };
-      if (a.size() == b.size()) {
-        // Same count: triangle k of one frame stands where triangle k of the other did.
-        for (std::size_t k = 0; k < a.size(); ++k) {
-          if (!equal(a[k], b[k])) add(rects, a[k]), add(rects, b[k]);
-        }
-        continue;
-      }
-      // A count changed (text grew, a widget appeared): what precedes and follows the change.
-      std::size_t prefix = 0;
-      while (prefix < a.size() && prefix < b.size() && equal(a[prefix], b[prefix])) ++prefix;
-      std::size_t suffix = 0;
-      while (suffix < a.size() - prefix && suffix < b.size() - prefix &&
-             equal(a[a.size() - 1 - suffix], b[b.size() - 1 - suffix]))
-        ++suffix;
-      for (std::size_t k = prefix; k < a.size() - suffix; ++k) add(rects, a[k]);
-      for (std::size_t k = prefix; k < b.size() - suffix; ++k) add(rects, b[k]);
+      add_changed(rects, last_[i].triangles, now[i].triangles);
     }
   } else if (!all.empty()) {
     rects.push_back(all);

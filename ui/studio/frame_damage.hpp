@@ -9,14 +9,19 @@
 //
 // Why the rectangles are exact: a pixel's colour is the blend, in draw order, of the triangles
 // covering it, each clipped to its command's rectangle and sampling its texture. Within one
-// list the triangles (their three vertices, clip rectangle and texture) are compared as a
-// sequence: the common prefix and suffix are the same triangles in the same order, so a pixel
-// covered only by those (and by the other lists, unchanged) is unchanged. The differing middle
-// triangles, old and new, give the damage: their bounding boxes within their clip rectangles.
+// list the triangles (their three vertices, clip rectangle and texture) of the two frames are
+// paired, in order, each with an equal one: a pixel covered only by paired triangles (and by
+// the other lists, unchanged) is covered by the same triangles in the same order, so it is
+// unchanged. The triangles left unpaired, old and new, give the damage: their bounding boxes
+// within their clip rectangles. Pairing the common prefix and suffix alone made one damaged
+// span of everything between two changes of a list: a window's status lines changed at its top
+// and its bottom redrew every widget between them (a learning window's controls, 86k pixels of
+// text and frames, where the glyphs that changed were under 10k).
 // A texture rewritten under the same name is the one change the lists cannot show; whoever does
 // that calls invalidate().
 #include <imgui.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -41,12 +46,18 @@ class FrameDamage {
  public:
   // At most this many rectangles: more are merged (the pair whose union adds the fewest pixels).
   static constexpr int kMaxRects = 6;
+  // After a change, how far on (triangles, in either frame) a list is searched for where it
+  // agrees again, over how many triangles in a row, and how many places may be tried per
+  // triangle of what changed before the rest is taken as changed (the cost's bound).
+  static constexpr std::size_t kResyncReach = 64, kResyncRun = 4, kResyncBudget = 4;
   // The rectangles (disjoint or not, none empty) holding every pixel of `frame` that may differ
   // from the last frame compared; the whole display on the first call, after invalidate(), when
   // the display size or the list order changes (a window opened, closed or raised), or when a
   // list holds a draw callback (it may draw anything).
   std::vector<PixelRect> compare(const ImDrawData& frame);
   void invalidate() { valid_ = false; }
+  // Places tried by the last compare's search for where a changed list agrees again (its cost).
+  std::size_t last_resync_checks() const { return resync_checks_; }
 
  private:
   // One triangle as it is drawn: what two frames must share for its pixels to be the same.
@@ -60,11 +71,15 @@ class FrameDamage {
     std::vector<Triangle> triangles;
   };
   static bool flatten(const ImDrawList& list, std::vector<Triangle>& out);
+  static bool same_triangle(const Triangle& p, const Triangle& q);
   void add(std::vector<PixelRect>& rects, const Triangle& t) const;
+  // Adds the triangles of one list that differ between its last frame `a` and this one `b`.
+  void add_changed(std::vector<PixelRect>& rects, const std::vector<Triangle>& a, const std::vector<Triangle>& b);
 
   std::vector<List> last_, next_;
   int width_ = 0, height_ = 0;
   bool valid_ = false;
+  std::size_t resync_checks_ = 0;
 };
 
 }  // namespace es::studio
