@@ -62,11 +62,12 @@ std::string PictureThread::failed() const {
 }
 
 void PictureThread::run(const ContextFactory& make_context) {
-  // Below the UI thread and the learner (nice 10): a frame is never held up by a picture. The
-  // rasterising itself is not lowered: Mesa 22.3's llvmpipe starts one pair of rasteriser
-  // threads, shared by this context and the window's, at the nice of the UI thread that made the
-  // first context (two llvmpipe threads in a running window, both at nice 0). A late picture is
-  // shown from its last version meanwhile. Measured with gui_bench.sh (300 frames, same runs): at nice
+  // Below the UI thread and the learner (nice 10), as a batch thread that does not preempt the
+  // UI thread when woken (engine/core/thread_priority.hpp): a frame is never held up by a
+  // picture. The rasteriser threads of this thread's context (an llvmpipe screen of its own
+  // where EGL gives one, glfw_window.cpp) are started from here and inherit both; a hidden
+  // window's context shares the window's, at the UI thread's priority. A late picture is shown
+  // from its last version meanwhile. Measured with gui_bench.sh (300 frames, same runs): at nice
   // 5, app.frame() p95 3.0 / 1.1 / 3.1 ms (reacher / table tennis / puck); at 15, 1.1 / 0.3 /
   // 1.3 ms, the learner's rate unchanged.
   run_calling_thread_in_background(kPictureNice);
