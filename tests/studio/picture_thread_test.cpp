@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -68,6 +70,56 @@ TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
   ASSERT_TRUE(q);
   EXPECT_EQ(q->image.pixel(8, 8)[2], 255);
   EXPECT_TRUE(pictures.failed().empty());
+}
+
+// A canvas that asks again while its picture is drawn (the scene's replay does, every frame)
+// waits behind the canvases that asked before it: the outcomes, asked for during the scene's
+// picture, are drawn before the scene's next one, whatever the order of their addresses.
+TEST(PictureThread, CanvasesAreDrawnInTheOrderTheyBeganToWait) {
+  PictureThread pictures(headless());
+  int canvases[2] = {0, 0};
+  const void* scene = &canvases[0];  // the lower address (a map's first)
+  const void* outcomes = &canvases[1];
+  std::mutex m;
+  std::condition_variable cv;
+  bool drawing = false, go_on = false;
+  std::vector<int> order;  // widths of the pictures as their drawing began
+  const auto note = [&](int w) {
+    std::lock_guard lock(m);
+    order.push_back(w);
+  };
+  pictures.submit(
+      scene,
+      [&, draw = filled(10, 8, ui::Color::rgb(0x00ff00))] {
+        {
+          std::unique_lock lock(m);
+          order.push_back(10);
+          drawing = true;
+          cv.notify_all();
+          cv.wait(lock, [&] { return go_on; });
+        }
+        return draw();
+      },
+      10, 8);
+  pictures.wake();
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(20), [&] { return drawing; })) << pictures.failed();
+  }
+  pictures.submit(
+      outcomes, [&, draw = filled(16, 16, ui::Color::rgb(0x0000ff))] { return note(16), draw(); }, 16, 16);
+  pictures.submit(
+      scene, [&, draw = filled(12, 8, ui::Color::rgb(0xff0000))] { return note(12), draw(); }, 12, 8);
+  {
+    std::lock_guard lock(m);
+    go_on = true;
+  }
+  cv.notify_all();
+  pictures.wake();
+  ASSERT_TRUE(wait_for(pictures, scene, 12)) << pictures.failed();
+  ASSERT_TRUE(wait_for(pictures, outcomes, 16)) << pictures.failed();
+  std::lock_guard lock(m);
+  EXPECT_EQ(order, (std::vector<int>{10, 16, 12}));
 }
 
 // The thread sleeps through a submit and draws once woken: the window wakes it after each swap,

@@ -1,5 +1,6 @@
 #include "ui/studio/picture_thread.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 
@@ -29,9 +30,10 @@ void PictureThread::submit(const void* canvas, std::function<ui::DrawList()> bui
   {
     std::lock_guard lock(mutex_);
     Job& job = waiting_[canvas];
+    const std::uint64_t queued = job.build ? job.queued : ++submitted_;
     // A job replaced before it started may hold the last reference to a snapshot.
     if (job.build && !has_failed()) released_.push_back(std::make_shared<const Job>(std::move(job)));
-    job = Job{std::move(build), width, height};
+    job = Job{std::move(build), width, height, queued};
   }
 }
 
@@ -87,9 +89,12 @@ void PictureThread::run(const ContextFactory& make_context) {
           if (stop_) break;
           released.swap(released_);
           if (waiting_.empty()) continue;
-          canvas = waiting_.begin()->first;
-          job = std::move(waiting_.begin()->second);
-          waiting_.erase(waiting_.begin());
+          const auto first = std::min_element(waiting_.begin(), waiting_.end(), [](const auto& a, const auto& b) {
+            return a.second.queued < b.second.queued;
+          });
+          canvas = first->first;
+          job = std::move(first->second);
+          waiting_.erase(first);
         }
         released.clear();
         const auto t0 = std::chrono::steady_clock::now();

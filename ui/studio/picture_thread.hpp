@@ -16,6 +16,7 @@
 // sharing.
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -53,7 +54,11 @@ class PictureThread {
   PictureThread& operator=(const PictureThread&) = delete;
 
   // submit and release queue work and never wait for drawing; neither wakes the thread (wake()).
-  // The job replaces `canvas`'s job if that has not started. `build` runs on the picture thread
+  // The job replaces `canvas`'s job if that has not started, in its place: the canvases waiting
+  // are drawn in the order they began to wait, so a canvas asking for a picture every frame (the
+  // scene's replay) cannot keep the others waiting. (Taken in the order of their addresses, the
+  // scene's, the first, went first every time: the learning curves of an idle window stopped at
+  // iteration 11 of 108 on table tennis, 270 of 5436 on the reacher.) `build` runs on the picture thread
   // and must own (or share immutably) everything it reads.
   void submit(const void* canvas, std::function<ui::DrawList()> build, int width, int height);
   // Lets the picture thread drop these references: the last owner of a snapshot frees its
@@ -79,12 +84,14 @@ class PictureThread {
   struct Job {
     std::function<ui::DrawList()> build;
     int width = 0, height = 0;
+    std::uint64_t queued = 0;  // when its canvas began waiting (a replaced job keeps its place)
   };
   void run(const ContextFactory& make_context);
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
-  std::map<const void*, Job> waiting_;
+  std::map<const void*, Job> waiting_;  // drawn in the order their canvases began to wait
+  std::uint64_t submitted_ = 0;
   std::map<const void*, Picture> finished_;
   std::vector<std::shared_ptr<const void>> released_;  // dropped by the picture thread
   std::string failed_;

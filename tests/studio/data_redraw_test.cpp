@@ -1,0 +1,37 @@
+// The views that change once per iteration keep up with the learner while the scene's replay
+// redraws the scene in every frame (app_state.hpp, data_redraw_done): at the idle pace the scene
+// is redrawn in every frame, and when it took the one data redraw a frame allows, the curves were
+// never redrawn again.
+#include <gtest/gtest.h>
+
+#include "tests/studio/headless_app.hpp"
+
+using namespace es::studio;
+using es::studio::testing::HeadlessApp;
+using es::studio::testing::test_options;
+
+namespace {
+
+TEST(DataRedraws, TheCurvesFollowTheLearnerWhileTheSceneRedrawsInEveryFrame) {
+  AppOptions o = test_options("reacher");
+  o.start_paused = false;
+  o.settings.replay = true;
+  HeadlessApp h(std::move(o));
+  AppState& st = h.state();
+  // The idle pace's intervals at the headless test's frame rate: the scene's replay and the
+  // snapshots in every frame, the per-iteration views as often as they are allowed.
+  st.live_redraw_interval = 0.0;
+  st.idle_redraw_interval = 0.0;
+  h.app().set_idle(true);
+  ASSERT_TRUE(es::studio::testing::frames_until(h, [&] { return st.frame_snapshot->iteration >= 3; }));
+  h.frame(2);
+  const es::ui::Image before = st.curves.read_pixels();
+  const int at = st.frame_snapshot->iteration;
+  ASSERT_TRUE(es::studio::testing::frames_until(h, [&] { return st.frame_snapshot->iteration >= at + 10; }));
+  h.frame(2);
+  const es::ui::Image after = st.curves.read_pixels();
+  ASSERT_EQ(before.rgba.size(), after.rgba.size());
+  EXPECT_NE(before.rgba, after.rgba) << "the curves still show iteration " << at << " or earlier";
+}
+
+}  // namespace
