@@ -5,7 +5,8 @@
 namespace es::studio {
 
 bool PictureTurns::take_turn(const void* canvas, int frame) {
-  const auto mine = std::find_if(waiting_.begin(), waiting_.end(), [&](const Waiting& w) { return w.canvas == canvas; });
+  const auto mine =
+      std::find_if(waiting_.begin(), waiting_.end(), [&](const Waiting& w) { return w.canvas == canvas; });
   if (mine != waiting_.end()) mine->asked_frame = frame;
   // Whoever waits first but was not drawn in the last frame or this one has lost its turn.
   while (!waiting_.empty() && waiting_.front().canvas != canvas && waiting_.front().asked_frame < frame - 1) {

@@ -7,6 +7,7 @@
 
 #include "ui/gl/gl.hpp"
 #include "ui/studio/picture_thread.hpp"
+#include "ui/studio/picture_turns.hpp"
 
 namespace es::studio {
 
@@ -16,6 +17,12 @@ namespace {
 std::vector<const ViewCanvas*>& live_canvases() {
   static std::vector<const ViewCanvas*> canvases;
   return canvases;
+}
+
+// At most one new picture a frame in the window, canvases in turn (UI thread only).
+PictureTurns& picture_turns() {
+  static PictureTurns turns;
+  return turns;
 }
 
 ImTextureID texture_id(unsigned texture) {
@@ -53,6 +60,7 @@ std::optional<ViewCanvas::CopySource> ViewCanvas::copy_source(ImTextureID textur
 
 ViewCanvas::~ViewCanvas() {
   std::erase(live_canvases(), this);
+  picture_turns().forget(this);
   for (Uploaded& u : uploaded_) {
     if (u.framebuffer) glDeleteFramebuffers(1, &u.framebuffer);
     if (u.texture) glDeleteTextures(1, &u.texture);
@@ -114,11 +122,15 @@ void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h,
 void ViewCanvas::take_finished() {
   // At most one picture a frame: the textures are used in turn, so a second take in one frame
   // would overwrite the texture the last frame showed, under the name it showed it by.
-  if (!pictures_ || taken_frame_ == ImGui::GetFrameCount()) return;
-  std::optional<PictureThread::Picture> p = pictures_->take(this);
-  if (!p) return;
-  taken_frame_ = ImGui::GetFrameCount();
-  thread_cost_ = p->seconds;
+  const int frame = ImGui::GetFrameCount();
+  if (!pictures_ || taken_frame_ == frame) return;
+  if (std::optional<PictureThread::Picture> newer = pictures_->take(this)) pending_ = std::move(newer);
+  if (!pending_) return;
+  if (!picture_turns().take_turn(this, frame)) return;  // shown from its last version meanwhile
+  PictureThread::Picture p = std::move(*pending_);
+  pending_.reset();
+  taken_frame_ = frame;
+  thread_cost_ = p.seconds;
   // Two textures, used in turn: the upload never writes the texture the last frame showed (the
   // driver might wait for that frame), and one of the same size is overwritten in place.
   shown_index_ = 1 - shown_index_;
@@ -126,12 +138,12 @@ void ViewCanvas::take_finished() {
   if (!u.texture) glGenTextures(1, &u.texture);
   glBindTexture(GL_TEXTURE_2D, u.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  if (u.width == p->image.width && u.height == p->image.height) {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_RGBA, GL_UNSIGNED_BYTE, p->image.rgba.data());
+  if (u.width == p.image.width && u.height == p.image.height) {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_RGBA, GL_UNSIGNED_BYTE, p.image.rgba.data());
   } else {
-    u.width = p->image.width;
-    u.height = p->image.height;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, u.width, u.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p->image.rgba.data());
+    u.width = p.image.width;
+    u.height = p.image.height;
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, u.width, u.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p.image.rgba.data());
     // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -143,8 +155,8 @@ void ViewCanvas::take_finished() {
     glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, u.texture, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
   }
-  u.opaque = p->opaque;
-  shown_ = std::move(p->image);
+  u.opaque = p.opaque;
+  shown_ = std::move(p.image);
 }
 
 void ViewCanvas::image(int width, int height) {

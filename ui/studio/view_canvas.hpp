@@ -14,6 +14,7 @@
 #include "ui/draw/debug_draw.hpp"
 #include "ui/gl/frame_target.hpp"
 #include "ui/gl/image.hpp"
+#include "ui/studio/picture_thread.hpp"
 
 namespace es::studio {
 
@@ -31,8 +32,6 @@ class Key {
  private:
   std::uint64_t h_ = 1469598103934665603ull;
 };
-
-class PictureThread;
 
 class ViewCanvas {
  public:
@@ -95,8 +94,10 @@ class ViewCanvas {
 
   static inline std::atomic<std::uint64_t> in_place_redraws_{0};
   int samples_;
-  int taken_frame_ = -1;                     // ImGui's frame count at the last picture taken
-  std::unique_ptr<ui::FrameTarget> target_;  // drawn here (no picture thread)
+  int taken_frame_ = -1;                           // ImGui's frame count at the last picture taken
+  int asked_frame_ = -1;                           // ... at the last frame that showed this canvas
+  std::optional<PictureThread::Picture> pending_;  // finished, waiting for its turn (picture_turns.hpp)
+  std::unique_ptr<ui::FrameTarget> target_;        // drawn here (no picture thread)
   PictureThread* pictures_ = nullptr;
   struct Uploaded {
     unsigned texture = 0;
