@@ -23,6 +23,7 @@ TEST(DataRedraws, TheCurvesFollowTheLearnerWhileTheSceneRedrawsInEveryFrame) {
   st.live_redraw_interval = 0.0;
   st.idle_redraw_interval = 0.0;
   h.app().set_idle(true);
+  h.frame();
   ASSERT_TRUE(es::studio::testing::frames_until(h, [&] { return st.frame_snapshot->iteration >= 3; }));
   h.frame(2);
   const es::ui::Image before = st.curves.read_pixels();

@@ -76,7 +76,12 @@ struct AppState {
   bool idle = false;
   double data_redraw_interval() const { return idle ? idle_redraw_interval : live_redraw_interval; }
   double time = 0.0;  // seconds of UI time (sum of ImGui's DeltaTime)
-  // At most one picture per frame is redrawn for new data, so costs do not pile up in one frame.
+  // Of the views that change once per iteration (outcomes, curves, trade-off) at most one is
+  // redrawn for new data per frame, so costs do not pile up in one frame. The scene is not one of
+  // them: its replay redraws it at its own rate, in every frame at the idle pace, and when it
+  // took this turn too the curves of an idle learning window were never redrawn (stopped at
+  // iteration 11 of 108 on table tennis). Its pictures are drawn on the picture thread and shown
+  // one new picture a frame in turn (picture_turns.hpp) like the others'.
   bool data_redraw_done = false;
   // The snapshots the panels show, one per learner, taken together at most every
   // live_redraw_interval (App::frame); frame_snapshot is the active learner's.

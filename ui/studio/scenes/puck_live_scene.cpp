@@ -45,7 +45,7 @@ void puck_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   key.add(static_cast<const void*>(sweep_points_in_plane(st, s)));
   // The replay advances at the live redraw rate (as data), not in every frame.
   const std::uint64_t data = Key().add(&s).add(step).value();
-  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval)) {
     std::optional<PuckTrace> picked_copy;
     if (picked_trace) picked_copy = *picked_trace;
     auto draw = [snapshot = shared_snapshot(st, s), picked = std::move(picked_copy), show_paths, animated, step, cam,

@@ -122,7 +122,7 @@ void reacher_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   for (const auto& o : st.editor.obstacles()) key.add(o.center);
   // The replay advances at the live redraw rate (as data), not in every frame.
   const std::uint64_t data = Key().add(&s).add(step).value();
-  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) {
+  if (st.scene.due(key.value(), data, w, h, st.time, st.live_redraw_interval)) {
     std::optional<ReacherTrace> picked_copy;
     if (picked_trace) picked_copy = *picked_trace;
     auto draw = [snapshot = shared_snapshot(st, s), picked = std::move(picked_copy), editor = st.editor, overlay_final,

@@ -68,7 +68,6 @@ void finish_plane_scene(AppState& st, const Snapshot& s, std::function<void(ui::
         return dl;
       },
       width, height, key, data, st.time);
-  st.data_redraw_done |= canvas.last_redraw_was_data();
 }
 
 std::shared_ptr<const Snapshot> shared_snapshot(const AppState& st, const Snapshot& s) {

@@ -192,7 +192,7 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   key.add(st.orbit.yaw).add(st.orbit.pitch).add(st.orbit.distance).add(st.orbit.target);
   // The 3-D scene is costly under llvmpipe: its replay advances at the live redraw rate.
   const std::uint64_t data = Key().add(&s).add(step).value();
-  if (!st.scene_3d.due(key.value(), data, w, h, st.time, st.live_redraw_interval, !st.data_redraw_done)) return;
+  if (!st.scene_3d.due(key.value(), data, w, h, st.time, st.live_redraw_interval)) return;
   TableTennisPicture p;
   p.snapshot = st.frame_snapshot;
   if (p.snapshot.get() != &s) p.snapshot = std::make_shared<const Snapshot>(s);  // not the frame's: a copy
@@ -212,7 +212,6 @@ void table_tennis_scene_view(AppState& st, const Snapshot& s, int w, int h) {
   p.panel = panel;
   st.scene_3d.render_later(
       *st.debug_draw, [p = std::move(p)] { return p.draw(); }, w, h, key.value(), data, st.time);
-  st.data_redraw_done |= st.scene_3d.last_redraw_was_data();
 }
 
 }  // namespace
