@@ -28,6 +28,10 @@ TEST(KlStatus, ShowsTheRealisedKlInUnitsOfEpsilonAndWarnsPastTenEpsilon) {
   EXPECT_EQ(beyond.text, "realised KL 5.1 = 10.2 \xce\xb5");
   EXPECT_TRUE(beyond.warn);
   EXPECT_NE(beyond.warning.find("above 10"), std::string::npos);
+  // The panel's one line: the same with or without a warning, but for its end.
+  EXPECT_EQ(inside.line, inside.text);
+  EXPECT_EQ(beyond.line, "realised KL 5.1 = 10.2 \xce\xb5, above 10 \xce\xb5");
+  EXPECT_EQ(none.line, none.text);
   // The blow-up: a KL of millions at epsilon = 1.
   EXPECT_TRUE(kl_status(1965415.0, 1.0).warn);
   EXPECT_EQ(kl_status(1965415.0, 1.0).text, "realised KL 1.97e+06 = 1.97e+06 \xce\xb5");

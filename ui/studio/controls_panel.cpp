@@ -88,12 +88,10 @@ void learner_section(AppState& st, const Snapshot& s) {
   const KlStatus kl =
       kl_status(s.history.empty() ? std::nullopt : std::optional<double>(s.history.back().kl), s.config.update.epsilon);
   if (kl.warn) ImGui::PushStyleColor(ImGuiCol_Text, kWarningColor);
-  ImGui::TextUnformatted(kl.text.c_str());
+  ImGui::TextUnformatted(kl.line.c_str());  // one line, warning or not (KlStatus::line)
+  if (kl.warn) ImGui::PopStyleColor();
   st.remember("realised_kl");
-  if (kl.warn) {
-    ImGui::TextWrapped("%s", kl.warning.c_str());
-    ImGui::PopStyleColor();
-  }
+  if (kl.warn && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kl.warning.c_str());
   help_marker(
       "KL(new policy || old policy) of the last update. The dual bounds the sample weights' KL by epsilon; "
       "the Gaussian fitted to them (weighted ML, with fewer effective samples than parameters) can move "

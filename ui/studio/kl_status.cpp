@@ -10,12 +10,14 @@ KlStatus kl_status(std::optional<double> kl, double epsilon) {
   char buf[160];
   if (!kl) {
     s.text = "realised KL: no update yet";
+    s.line = s.text;
     return s;
   }
   if (!std::isfinite(*kl)) {
     s.text = "realised KL: not finite";
     s.warn = true;
     s.warning = "warning: the last update's KL is not finite";
+    s.line = s.text;
     return s;
   }
   const double ratio = epsilon > 0 ? *kl / epsilon : 0.0;
@@ -27,6 +29,11 @@ KlStatus kl_status(std::optional<double> kl, double epsilon) {
                   "warning: realised KL above %.0f \xce\xb5: the fitted policy moved far beyond the bound",
                   kKlWarnFactor);
     s.warning = buf;
+  }
+  s.line = s.text;
+  if (s.warn) {
+    std::snprintf(buf, sizeof buf, ", above %.0f \xce\xb5", kKlWarnFactor);
+    s.line += buf;
   }
   return s;
 }
