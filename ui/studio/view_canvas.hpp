@@ -60,7 +60,8 @@ class ViewCanvas {
   // True if the last render() was for new data only (not a new size or view).
   bool last_redraw_was_data() const { return last_was_data_; }
   double cost() const { return std::max(cost_, thread_cost_); }
-  // ImGui::Image of the latest finished picture at its pixel size, or stretched to
+  // ImGui::Image of the latest finished picture shown (a new one waits for its turn, at most one
+  // a frame in the window: picture_turns.hpp) at its pixel size, or stretched to
   // `width` x `height` (a picture drawn before a resize, shown until the new one is done).
   void image(int width = 0, int height = 0);
   // How many times, in this process, a canvas redrew its texture in place (no picture thread):
@@ -95,7 +96,6 @@ class ViewCanvas {
   static inline std::atomic<std::uint64_t> in_place_redraws_{0};
   int samples_;
   int taken_frame_ = -1;                           // ImGui's frame count at the last picture taken
-  int asked_frame_ = -1;                           // ... at the last frame that showed this canvas
   std::optional<PictureThread::Picture> pending_;  // finished, waiting for its turn (picture_turns.hpp)
   std::unique_ptr<ui::FrameTarget> target_;        // drawn here (no picture thread)
   PictureThread* pictures_ = nullptr;
