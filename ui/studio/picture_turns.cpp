@@ -1,22 +1,19 @@
 #include "ui/studio/picture_turns.hpp"
 
-#include <algorithm>
-
 namespace es::studio {
 
 bool PictureTurns::take_turn(const void* canvas, int frame) {
-  const auto mine =
-      std::find_if(waiting_.begin(), waiting_.end(), [&](const Waiting& w) { return w.canvas == canvas; });
-  if (mine != waiting_.end()) mine->asked_frame = frame;
+  bool in_line = false;
+  for (Waiting& w : waiting_) {
+    if (w.canvas == canvas) w.asked_frame = frame, in_line = true;
+  }
   // Whoever waits first but was not drawn in the last frame or this one has lost its turn.
   while (!waiting_.empty() && waiting_.front().canvas != canvas && waiting_.front().asked_frame < frame - 1) {
     waiting_.pop_front();
   }
   const bool first = waiting_.empty() || waiting_.front().canvas == canvas;
   if (shown_frame_ == frame || !first) {
-    if (std::none_of(waiting_.begin(), waiting_.end(), [&](const Waiting& w) { return w.canvas == canvas; })) {
-      waiting_.push_back({canvas, frame});
-    }
+    if (!in_line) waiting_.push_back({canvas, frame});
     return false;
   }
   if (!waiting_.empty()) waiting_.pop_front();

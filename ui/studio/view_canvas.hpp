@@ -105,9 +105,8 @@ class ViewCanvas {
     int width = 0, height = 0;
     bool opaque = false;
   };
-  Uploaded uploaded_[2];
-  static const Uploaded* uploaded(ImTextureID texture);  // of the canvases alive, or null  // from the picture thread:
-                                                         // its pictures, uploaded in turn
+  Uploaded uploaded_[2];                                 // from the picture thread: its pictures, uploaded in turn
+  static const Uploaded* uploaded(ImTextureID texture);  // of the canvases alive, or null
   int shown_index_ = 0;
   ui::Image shown_;  // the last one, kept for read_pixels()
   int asked_w_ = 0, asked_h_ = 0;
