@@ -33,7 +33,8 @@ class SubBufferPresenter {
   // frame, drawn whole at the new size, is to be copied whole. A minimised window's zero size is
   // not taken for the back buffer's.
   bool follow_size(int width, int height);
-  // Copies `rects` (pixels, row 0 at the top) of the back buffer of height `height` to the screen.
+  // Copies `rects` (pixels, row 0 at the top) of the back buffer of height `height` to the screen,
+  // neighbours merged where one copy costs less than two (rects_to_copy).
   void copy(const std::vector<PixelRect>& rects, int height) const;
 
  private:
