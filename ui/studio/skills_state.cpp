@@ -9,7 +9,14 @@ namespace es::studio {
 
 void SkillsState::collect(const Snapshot& s) {
   if (!s.task) return;
-  const std::string key = s.config.task + "|" + s.task->options().dump() + "|" + s.outcome;
+  // The key is written out again only for a task object or an outcome space not seen last frame:
+  // a task is immutable, and its options' JSON took 0.1 ms of every table tennis frame.
+  if (s.task != keyed_task_ || s.outcome != keyed_outcome_) {
+    keyed_task_ = s.task;
+    keyed_outcome_ = s.outcome;
+    keyed_ = s.config.task + "|" + s.task->options().dump() + "|" + s.outcome;
+  }
+  const std::string& key = keyed_;
   if (key != key_ || s.iteration < last_iteration_) {
     sets_.clear();
     key_ = key;
