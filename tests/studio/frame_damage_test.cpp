@@ -312,6 +312,30 @@ TEST_F(ImGuiFrames, ManyChangesAreMergedIntoFewRectanglesThatHoldThemAll) {
   }
 }
 
+// A picture's quad at whole pixels is damage exactly where it lies: nothing rounds its corners,
+// so no margin (four one-pixel strips around each new picture were each a pass of their own). A
+// triangle off the pixel grid keeps its pixel of margin on each side.
+TEST_F(ImGuiFrames, APictureAtWholePixelsIsDamagedExactlyAndATriangleOffTheGridWithAMargin) {
+  const auto picture = [&](int texture) {
+    ImGui::GetForegroundDrawList()->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)),
+                                             ImVec2(40, 30), ImVec2(140, 90));
+  };
+  settle([&] { picture(1); });
+  EXPECT_EQ(frame([&] { picture(2); }), (std::vector<PixelRect>{{40, 30, 140, 90}}));
+  const auto off_grid = [&](float x) {
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const ImDrawListFlags flags = dl->Flags;
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;  // the triangle alone, no fringe
+    dl->AddTriangleFilled(ImVec2(x, 10.5f), ImVec2(x + 20, 10.5f), ImVec2(x, 30.25f), 0xff00ff00);
+    dl->Flags = flags;
+  };
+  settle([&] { off_grid(200.5f); });
+  // [floor(min), ceil(max)) of each frame's triangle, a pixel wider on each side.
+  std::vector<PixelRect> rects = frame([&] { off_grid(201.5f); });
+  std::sort(rects.begin(), rects.end(), [](const PixelRect& p, const PixelRect& q) { return p.x0 < q.x0; });
+  EXPECT_EQ(rects, (std::vector<PixelRect>{{199, 9, 222, 32}, {200, 9, 223, 32}}));
+}
+
 TEST_F(ImGuiFrames, NonFiniteVerticesStayInsideTheDisplay) {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   settle([&] { lines(1); });

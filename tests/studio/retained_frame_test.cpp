@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <random>
 #include <thread>
+#include <vector>
 
 #include "tests/studio/headless_app.hpp"
 
@@ -93,6 +96,68 @@ TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHid
   EXPECT_GT(s.partial, 5);
   EXPECT_GE(s.covered, 4);
   EXPECT_GE(s.copied, 4);
+}
+
+// Triangles and boxes at whole pixels are damage without a margin (frame_damage.cpp): with 60 of
+// them moving, appearing and changing colour over the paused window, each frame drawn where it
+// changed equals it drawn whole under the rasteriser in use. Fails with their boxes a pixel short.
+TEST(RetainedFrame, ShapesAtWholePixelsRedrawnWithoutAMarginEqualTheFrameDrawnWhole) {
+  HeadlessApp h(test_options("reacher", 20));
+  h.frame(3);
+  std::mt19937 rng(11);
+  struct Shape {
+    ImVec2 a, b, c;
+    ImU32 colour;
+    bool box;
+  };
+  const auto whole = [&](int lo, int hi) {
+    return static_cast<float>(std::uniform_int_distribution<int>(lo, hi)(rng));
+  };
+  std::vector<Shape> shapes(60);
+  const auto place = [&](Shape& s) {
+    const float x = whole(0, 1270), y = whole(0, 710);
+    s = {ImVec2(x, y), ImVec2(x + whole(-30, 30), y + whole(0, 30)), ImVec2(x + whole(1, 40), y + whole(-20, 20)),
+         IM_COL32(whole(0, 255), whole(0, 255), whole(0, 255), whole(60, 255)), rng() % 3 == 0};
+  };
+  for (Shape& s : shapes) place(s);
+  h.set_overlay([&] {
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const ImDrawListFlags flags = dl->Flags;
+    dl->Flags &= ~ImDrawListFlags_AntiAliasedFill;  // no fringe: every corner a whole pixel
+    for (const Shape& s : shapes) {
+      if (s.box) {
+        dl->AddRectFilled(s.a, ImVec2(s.a.x + std::abs(s.b.x - s.a.x) + 1, s.c.y > s.a.y ? s.c.y : s.a.y + 1),
+                          s.colour);
+      } else {
+        dl->AddTriangleFilled(s.a, s.b, s.c, s.colour);
+      }
+    }
+    dl->Flags = flags;
+  });
+  int partial = 0;
+  for (int i = 0; i < 40; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      Shape& s = shapes[rng() % shapes.size()];
+      switch (rng() % 3) {
+        case 0:
+          place(s);
+          break;
+        case 1:
+          s.colour ^= 0x00ffffffu;
+          break;
+        default:
+          s.a.x += 1.0f, s.b.y -= 1.0f;
+      }
+    }
+    h.frame();
+    partial += h.last_share() > 0 && h.last_share() < 0.5;
+    const es::ui::Image kept = h.pixels(), drawn_whole = h.whole_redraw();
+    ASSERT_EQ(kept.rgba.size(), drawn_whole.rgba.size());
+    std::size_t differ = 0;
+    for (std::size_t b = 0; b < kept.rgba.size(); ++b) differ += kept.rgba[b] != drawn_whole.rgba[b];
+    ASSERT_EQ(differ, 0u) << "bytes differ in frame " << i;
+  }
+  EXPECT_GT(partial, 30);  // redrawn in part: the test is of the damage, not of whole frames
 }
 
 // The panels take new snapshots at most every live_redraw_interval (App::frame), so numbers do

@@ -38,6 +38,11 @@ int ceil_px(float v) {
   return std::isnan(v) ? 0 : static_cast<int>(std::clamp(std::ceil(v), -1e6f, 1e6f));
 }
 
+// Whether both coordinates are whole numbers a rasteriser's fixed point holds exactly.
+bool whole_pixel(const ImVec2& p) {
+  return std::abs(p.x) < 1e6f && std::abs(p.y) < 1e6f && p.x == std::floor(p.x) && p.y == std::floor(p.y);
+}
+
 // Adds `r` to at most FrameDamage::kMaxRects rectangles, merging the pair whose union adds the
 // fewest pixels when there would be more.
 void add_rect(std::vector<PixelRect>& rects, const PixelRect& r) {
@@ -81,9 +86,13 @@ bool FrameDamage::flatten(const ImDrawList& list, std::vector<Triangle>& out) {
 }
 
 void FrameDamage::add(std::vector<PixelRect>& rects, const Triangle& t) const {
-  // One pixel more on each side against rounding in the rasteriser's fixed point.
+  // One pixel more on each side against rounding in the rasteriser's fixed point, but for a
+  // triangle whose corners are whole pixels (a picture's quad, a frame's border): nothing rounds
+  // them, and the margin made four one-pixel strips around each new picture, each a pass of its
+  // own (a draw call of every list meeting it) and a copy to the screen.
   const PixelRect shaded = triangle_pixels(t.v[0].pos, t.v[1].pos, t.v[2].pos);
-  const PixelRect box{shaded.x0 - 1, shaded.y0 - 1, shaded.x1 + 1, shaded.y1 + 1};
+  const int margin = whole_pixel(t.v[0].pos) && whole_pixel(t.v[1].pos) && whole_pixel(t.v[2].pos) ? 0 : 1;
+  const PixelRect box{shaded.x0 - margin, shaded.y0 - margin, shaded.x1 + margin, shaded.y1 + margin};
   const PixelRect clip{floor_px(t.clip.x), floor_px(t.clip.y), ceil_px(t.clip.z), ceil_px(t.clip.w)};
   add_rect(rects, box.intersected(clip).intersected(PixelRect{0, 0, width_, height_}));
 }
