@@ -51,20 +51,26 @@ void add_rect(std::vector<PixelRect>& rects, const PixelRect& r) {
     if (q.united(r) == q) return;  // already inside one
   }
   rects.push_back(r);
-  if (static_cast<int>(rects.size()) <= FrameDamage::kMaxRects) return;
-  std::size_t bi = 0, bj = 1;
-  std::int64_t best = std::numeric_limits<std::int64_t>::max();
-  for (std::size_t i = 0; i < rects.size(); ++i) {
-    for (std::size_t j = i + 1; j < rects.size(); ++j) {
-      const std::int64_t added = rects[i].united(rects[j]).area() - rects[i].area() - rects[j].area();
-      if (added < best) best = added, bi = i, bj = j;
-    }
-  }
-  rects[bi] = rects[bi].united(rects[bj]);
-  rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(bj));
+  if (static_cast<int>(rects.size()) > FrameDamage::kMaxRects) merge_pair(rects, cheapest_pair(rects));
 }
 
 }  // namespace
+
+RectPair cheapest_pair(const std::vector<PixelRect>& rects) {
+  RectPair best{0, 1, std::numeric_limits<std::int64_t>::max()};
+  for (std::size_t i = 0; i < rects.size(); ++i) {
+    for (std::size_t j = i + 1; j < rects.size(); ++j) {
+      const std::int64_t added = rects[i].united(rects[j]).area() - rects[i].area() - rects[j].area();
+      if (added < best.added) best = {i, j, added};
+    }
+  }
+  return best;
+}
+
+void merge_pair(std::vector<PixelRect>& rects, const RectPair& pair) {
+  rects[pair.i] = rects[pair.i].united(rects[pair.j]);
+  rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(pair.j));
+}
 
 PixelRect triangle_pixels(const ImVec2& a, const ImVec2& b, const ImVec2& c) {
   return {floor_px(std::min({a.x, b.x, c.x})), floor_px(std::min({a.y, b.y, c.y})), ceil_px(std::max({a.x, b.x, c.x})),

@@ -37,6 +37,17 @@ struct PixelRect {
   bool operator==(const PixelRect&) const = default;
 };
 
+// Two of a list of rectangles, i < j, and the pixels their union adds over their own areas
+// (negative where they overlap by more than it adds).
+struct RectPair {
+  std::size_t i = 0, j = 1;
+  std::int64_t added = 0;
+};
+// The pair of `rects` (at least two) whose union adds the fewest pixels; merge_pair() puts the union
+// in place of the two.
+RectPair cheapest_pair(const std::vector<PixelRect>& rects);
+void merge_pair(std::vector<PixelRect>& rects, const RectPair& pair);
+
 // The pixels a triangle with corners `a`, `b`, `c` can shade: a pixel is drawn when its centre is
 // inside, so within [floor(min), ceil(max)) of its corners (clamped to +-1e6 so that huge values
 // cannot overflow an int; a NaN coordinate counts as 0, callers that care test first).
