@@ -1,6 +1,7 @@
 #include "ui/studio/skills_state.hpp"
 
 #include <chrono>
+#include <utility>
 
 #include "engine/learning/learner.hpp"
 #include "ui/studio/async_draw.hpp"
@@ -14,12 +15,15 @@ void SkillsState::collect(const Snapshot& s) {
   if (s.task != keyed_task_ || s.outcome != keyed_outcome_) {
     keyed_task_ = s.task;
     keyed_outcome_ = s.outcome;
-    keyed_ = s.config.task + "|" + s.task->options().dump() + "|" + s.outcome;
+    std::string key = s.config.task + "|" + s.task->options().dump() + "|" + s.outcome;
+    if (key != key_) {
+      sets_.clear();
+      key_ = std::move(key);
+      last_iteration_ = -1;
+    }
   }
-  const std::string& key = keyed_;
-  if (key != key_ || s.iteration < last_iteration_) {
+  if (s.iteration < last_iteration_) {  // the learner was reset
     sets_.clear();
-    key_ = key;
     last_iteration_ = -1;
   }
   if (!s.last || s.space.finite || s.iteration == last_iteration_) return;

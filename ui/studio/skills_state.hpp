@@ -63,10 +63,10 @@ class SkillsState {
   };
   std::deque<Set> sets_;
   std::string key_;  // task, options and outcome space the sets belong to
-  // The key of the last snapshot's task and outcome space (the task held, so never a new one at
-  // a freed one's address).
+  // The last snapshot's task and outcome space, whose key key_ is (the task held, so never a new
+  // one at a freed one's address).
   std::shared_ptr<const Task> keyed_task_;
-  std::string keyed_outcome_, keyed_;
+  std::string keyed_outcome_;
   int last_iteration_ = -1;
   std::future<PickedSkill> pick_job_;
   std::optional<PickedSkill> picked_;
