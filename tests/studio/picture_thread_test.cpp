@@ -61,14 +61,15 @@ TEST(PictureThread, DrawsTheLatestJobOfEachCanvasOffTheCallingThread) {
   ASSERT_TRUE(p) << pictures.failed();
   EXPECT_EQ(p->image.height, 40);
   EXPECT_GT(p->seconds, 0.0);
-  const std::uint8_t* c = p->image.pixel(32, 20);
+  const ui::Image rgba = ui::to_rgba(p->image);
+  const std::uint8_t* c = rgba.pixel(32, 20);
   EXPECT_EQ(c[0], 255);
   EXPECT_EQ(c[1], 0);
   EXPECT_EQ(c[2], 0);
   EXPECT_FALSE(pictures.take(&scene));  // taken once
   const auto q = wait_for(pictures, &outcomes, 16);
   ASSERT_TRUE(q);
-  EXPECT_EQ(q->image.pixel(8, 8)[2], 255);
+  EXPECT_EQ(ui::to_rgba(q->image).pixel(8, 8)[2], 255);
   EXPECT_TRUE(pictures.failed().empty());
 }
 
@@ -140,7 +141,7 @@ TEST(PictureThread, ASubmitAloneDoesNotWakeItAWakeDoes) {
   pictures.wake();
   const auto p = wait_for(pictures, &scene, 12);
   ASSERT_TRUE(p);
-  EXPECT_EQ(p->image.pixel(6, 4)[2], 255);
+  EXPECT_EQ(ui::to_rgba(p->image).pixel(6, 4)[2], 255);
 }
 
 // What the UI thread releases (snapshots it no longer shows) is freed on the picture thread.

@@ -98,6 +98,41 @@ TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHid
   EXPECT_GE(s.copied, 4);
 }
 
+// The picture thread's pictures travel in the window's byte order (B, G, R, A: view_canvas.cpp):
+// once they have arrived, the paused window, its pictures copied into it one texel to a pixel,
+// equals the same window with every picture drawn in place, byte for byte. Fails with the bytes
+// uploaded as R, G, B, A: the coloured parts of the pictures swap red and blue (976 bytes differ).
+TEST(RetainedFrame, PicturesFromThePictureThreadShowTheColoursTheyWereDrawnIn) {
+  const auto settled = [](AppOptions o, bool threaded) {
+    HeadlessApp h(std::move(o));
+    es::ui::Image last;
+    int same = 0, copied = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    for (int i = 0; (i < 12 || same < 10) && std::chrono::steady_clock::now() < deadline; ++i) {
+      h.frame();
+      copied += h.last_copied_share() > 0.01;
+      es::ui::Image now = h.pixels();
+      const bool busy = h.state().outcomes_job.busy() || h.state().tradeoff_job.busy();
+      same = now.rgba == last.rgba && !busy ? same + 1 : 0;
+      last = std::move(now);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    EXPECT_EQ(same, 10) << "the window did not settle";
+    if (threaded) {
+      EXPECT_GE(copied, 1) << "no picture was copied into the window";
+    }
+    return last;
+  };
+  const es::ui::Image in_place = settled(test_options("reacher", 20), false);
+  AppOptions o = test_options("reacher", 20);
+  o.picture_context = es::studio::testing::headless_picture_context();
+  const es::ui::Image threaded = settled(std::move(o), true);
+  ASSERT_EQ(threaded.rgba.size(), in_place.rgba.size());
+  std::size_t differ = 0;
+  for (std::size_t b = 0; b < threaded.rgba.size(); ++b) differ += threaded.rgba[b] != in_place.rgba[b];
+  EXPECT_EQ(differ, 0u);
+}
+
 // Triangles and boxes at whole pixels are damage without a margin (frame_damage.cpp): with 60 of
 // them moving, appearing and changing colour over the paused window, each frame drawn where it
 // changed equals it drawn whole under the rasteriser in use. Fails with their boxes a pixel short.

@@ -100,25 +100,33 @@ void FrameTarget::resolve() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-Image FrameTarget::read_pixels() const {
-  Image img;
-  img.width = width_;
-  img.height = height_;
-  img.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+void FrameTarget::read_rows(unsigned format, std::vector<std::uint8_t>& bytes) const {
+  bytes.resize(static_cast<std::size_t>(width_) * height_ * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  glReadPixels(0, 0, width_, height_, format, GL_UNSIGNED_BYTE, bytes.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
   // GL's rows start at the bottom; flip in place.
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
   std::vector<std::uint8_t> tmp(row);
   for (int y = 0; y < height_ / 2; ++y) {
-    std::uint8_t* a = &img.rgba[static_cast<std::size_t>(y) * row];
-    std::uint8_t* b = &img.rgba[static_cast<std::size_t>(height_ - 1 - y) * row];
+    std::uint8_t* a = &bytes[static_cast<std::size_t>(y) * row];
+    std::uint8_t* b = &bytes[static_cast<std::size_t>(height_ - 1 - y) * row];
     std::memcpy(tmp.data(), a, row);
     std::memcpy(a, b, row);
     std::memcpy(b, tmp.data(), row);
   }
+}
+
+Image FrameTarget::read_pixels() const {
+  Image img{width_, height_, {}};
+  read_rows(GL_RGBA, img.rgba);
+  return img;
+}
+
+BgraImage FrameTarget::read_bgra() const {
+  BgraImage img{width_, height_, {}};
+  read_rows(GL_BGRA, img.bgra);
   return img;
 }
 

@@ -2,6 +2,9 @@
 // The render target shared by the window and the exporter: a multisampled framebuffer object
 // (colour + depth) that views draw into, resolved into a plain texture that the window shows
 // (e.g. with ImGui::Image) and the exporter reads back.
+#include <cstdint>
+#include <vector>
+
 #include "ui/gl/image.hpp"
 
 namespace es::ui {
@@ -24,6 +27,8 @@ class FrameTarget {
   void resolve();
   // Reads the resolved texture back (call resolve() first), top row first.
   Image read_pixels() const;
+  // The same in B, G, R, A order (image.hpp), converted by the driver as it reads.
+  BgraImage read_bgra() const;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -35,6 +40,7 @@ class FrameTarget {
  private:
   void create();
   void destroy();
+  void read_rows(unsigned format, std::vector<std::uint8_t>& bytes) const;
 
   int width_ = 0, height_ = 0, samples_ = 1;
   unsigned msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;

@@ -108,9 +108,9 @@ void PictureThread::run(const ContextFactory& make_context) {
         target->begin(1, 1, 1, 1);
         dd.draw(dl, job.width, job.height);
         target->resolve();
-        Picture p{target->read_pixels(), 0.0};
+        Picture p{target->read_bgra(), 0.0};
         p.opaque = true;
-        for (std::size_t a = 3; a < p.image.rgba.size() && p.opaque; a += 4) p.opaque = p.image.rgba[a] == 0xFF;
+        for (std::size_t a = 3; a < p.image.bgra.size() && p.opaque; a += 4) p.opaque = p.image.bgra[a] == 0xFF;
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         // The lock is held for a swap only. The picture it replaces (one the UI thread did not
         // take) is freed after it: freeing an image is an munmap, and this thread runs below

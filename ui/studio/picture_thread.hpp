@@ -43,7 +43,7 @@ class PictureThread {
   // tests: a headless one). If it throws, the thread stops and failed() says why.
   using ContextFactory = std::function<std::unique_ptr<PictureContext>()>;
   struct Picture {
-    ui::Image image;
+    ui::BgraImage image;   // in the window's byte order (view_canvas.cpp says why)
     double seconds = 0.0;  // the picture thread's time for it (draw, rasterise, read back)
     bool opaque = false;   // every pixel of alpha 1 (checked here, off the UI thread)
   };

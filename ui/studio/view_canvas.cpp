@@ -138,12 +138,18 @@ void ViewCanvas::take_finished() {
   if (!u.texture) glGenTextures(1, &u.texture);
   glBindTexture(GL_TEXTURE_2D, u.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // The picture's bytes are B, G, R, A, and the texture is made with an unsized internal format
+  // from bytes in that order, which lets the driver store it as given (Mesa does): in the order
+  // of the window's buffer under X11. Its blit into the window (retained_frame.cpp) is then a
+  // copy of rows. From an RGBA8 texture filled with R, G, B, A bytes the idle learning window's
+  // frame took 0.5 ms more (median 2.5 against 2.0 ms under llvmpipe at 1280 x 720, each task;
+  // its p95 0.3-0.8 ms more). Sampled by ImGui's quad, either storage gives the same colours.
   if (u.width == p.image.width && u.height == p.image.height) {
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_RGBA, GL_UNSIGNED_BYTE, p.image.rgba.data());
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_BGRA, GL_UNSIGNED_BYTE, p.image.bgra.data());
   } else {
     u.width = p.image.width;
     u.height = p.image.height;
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, u.width, u.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p.image.rgba.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, u.width, u.height, 0, GL_BGRA, GL_UNSIGNED_BYTE, p.image.bgra.data());
     // Shown at its pixel size: nearest sampling gives the same pixels as linear, for less.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -177,7 +183,7 @@ void ViewCanvas::image(int width, int height) {
 }
 
 ui::Image ViewCanvas::read_pixels() const {
-  return target_ && !threaded() ? target_->read_pixels() : shown_;
+  return target_ && !threaded() ? target_->read_pixels() : ui::to_rgba(shown_);
 }
 
 int ViewCanvas::width() const {

@@ -108,7 +108,7 @@ class ViewCanvas {
   Uploaded uploaded_[2];                                 // from the picture thread: its pictures, uploaded in turn
   static const Uploaded* uploaded(ImTextureID texture);  // of the canvases alive, or null
   int shown_index_ = 0;
-  ui::Image shown_;  // the last one, kept for read_pixels()
+  ui::BgraImage shown_;  // the last one, kept for read_pixels()
   int asked_w_ = 0, asked_h_ = 0;
   std::uint64_t view_ = 0, data_ = 0;
   double drawn_at_ = -1e9;
