@@ -140,10 +140,12 @@ void ViewCanvas::take_finished() {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   // The picture's bytes are B, G, R, A, and the texture is made with an unsized internal format
   // from bytes in that order, which lets the driver store it as given (Mesa does): in the order
-  // of the window's buffer under X11. Its blit into the window (retained_frame.cpp) is then a
-  // copy of rows. From an RGBA8 texture filled with R, G, B, A bytes the idle learning window's
-  // frame took 0.5 ms more (median 2.5 against 2.0 ms under llvmpipe at 1280 x 720, each task;
-  // its p95 0.3-0.8 ms more). Sampled by ImGui's quad, either storage gives the same colours.
+  // of the window's buffer under X11. Its blit into the window (retained_frame.cpp) is done by
+  // llvmpipe on this thread before the call returns: from an RGBA8 texture filled with R, G,
+  // B, A bytes, the passes of a frame with a new picture took 0.53 ms on this thread, now 0.14
+  // (table tennis, 1280 x 720); the idle learning window's median frame is 2.0 against 2.5 ms
+  // on each task, its p95 0.3-0.8 ms lower. Sampled by ImGui's quad, either storage gives the
+  // same colours.
   if (u.width == p.image.width && u.height == p.image.height) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_BGRA, GL_UNSIGNED_BYTE, p.image.bgra.data());
   } else {
