@@ -12,12 +12,18 @@
 #include <vector>
 
 #include "tests/studio/headless_app.hpp"
+#include "ui/export/image_compare.hpp"
 
 using namespace es::studio;
 using es::studio::testing::HeadlessApp;
 using es::studio::testing::test_options;
 
 namespace {
+
+// Pixels of `a` unlike those of `b` in any byte (the golden images' comparison, with no tolerance).
+long pixels_differing(const es::ui::Image& a, const es::ui::Image& b) {
+  return es::ui::compare_images(a, b, es::ui::Tolerance{0, 0.0}).differing;
+}
 
 // 80 frames with a learner running, the mouse over widgets, clicks and a dragged slider, each
 // compared byte for byte with the same frame drawn whole. Returns how many were redrawn in part
@@ -67,9 +73,8 @@ Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
     const es::ui::Image kept = h.pixels(), whole = h.whole_redraw();
     EXPECT_EQ(kept.rgba.size(), whole.rgba.size());
     if (kept.rgba.size() != whole.rgba.size()) break;
-    std::size_t differ = 0;
-    for (std::size_t b = 0; b < kept.rgba.size(); ++b) differ += kept.rgba[b] != whole.rgba[b];
-    EXPECT_EQ(differ, 0u) << "bytes differ in frame " << i << " (" << 100 * share << " % redrawn)";
+    const long differ = pixels_differing(kept, whole);
+    EXPECT_EQ(differ, 0) << "pixels differ in frame " << i << " (" << 100 * share << " % redrawn)";
     if (differ) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
@@ -101,7 +106,7 @@ TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHid
 // The picture thread's pictures travel in the window's byte order (B, G, R, A: view_canvas.cpp):
 // once they have arrived, the paused window, its pictures copied into it one texel to a pixel,
 // equals the same window with every picture drawn in place, byte for byte. Fails with the bytes
-// uploaded as R, G, B, A: the coloured parts of the pictures swap red and blue (976 bytes differ).
+// uploaded as R, G, B, A: the coloured parts of the pictures swap red and blue (488 pixels differ).
 TEST(RetainedFrame, PicturesFromThePictureThreadShowTheColoursTheyWereDrawnIn) {
   const auto settled = [](AppOptions o, bool threaded) {
     HeadlessApp h(std::move(o));
@@ -128,9 +133,7 @@ TEST(RetainedFrame, PicturesFromThePictureThreadShowTheColoursTheyWereDrawnIn) {
   o.picture_context = es::studio::testing::headless_picture_context();
   const es::ui::Image threaded = settled(std::move(o), true);
   ASSERT_EQ(threaded.rgba.size(), in_place.rgba.size());
-  std::size_t differ = 0;
-  for (std::size_t b = 0; b < threaded.rgba.size(); ++b) differ += threaded.rgba[b] != in_place.rgba[b];
-  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(pixels_differing(threaded, in_place), 0);
 }
 
 // Triangles and boxes at whole pixels are damage without a margin (frame_damage.cpp): with 60 of
@@ -188,9 +191,7 @@ TEST(RetainedFrame, ShapesAtWholePixelsRedrawnWithoutAMarginEqualTheFrameDrawnWh
     partial += h.last_share() > 0 && h.last_share() < 0.5;
     const es::ui::Image kept = h.pixels(), drawn_whole = h.whole_redraw();
     ASSERT_EQ(kept.rgba.size(), drawn_whole.rgba.size());
-    std::size_t differ = 0;
-    for (std::size_t b = 0; b < kept.rgba.size(); ++b) differ += kept.rgba[b] != drawn_whole.rgba[b];
-    ASSERT_EQ(differ, 0u) << "bytes differ in frame " << i;
+    ASSERT_EQ(pixels_differing(kept, drawn_whole), 0) << "pixels differ in frame " << i;
   }
   EXPECT_GT(partial, 30);  // redrawn in part: the test is of the damage, not of whole frames
 }

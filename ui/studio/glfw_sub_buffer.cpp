@@ -42,9 +42,8 @@ bool SubBufferPresenter::follow_size(int width, int height) {
 void SubBufferPresenter::copy(const std::vector<PixelRect>& rects, int height) const {
   // GLX counts rows from the bottom. Each copy flushes the context and waits for its pixels,
   // then waits for the server (copy_rects.hpp): neighbours share one.
-  for (const PixelRect& r : rects_to_copy(rects)) {
-    if (!r.empty()) copy_(display_, drawable_, r.x0, height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
-  }
+  for (const PixelRect& r : rects_to_copy(rects))
+    copy_(display_, drawable_, r.x0, height - r.y1, r.x1 - r.x0, r.y1 - r.y0);
 }
 
 }  // namespace es::studio
