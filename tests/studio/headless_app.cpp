@@ -47,7 +47,7 @@ HeadlessApp::HeadlessApp(AppOptions options, int width, int height) : width_(wid
   io.DeltaTime = 1.0f / 60.0f;
   setup_imgui_style();
   ImGui_ImplOpenGL3_Init("#version 330 core");
-  window_ = std::make_unique<ui::FrameTarget>(width, height, 1);
+  window_ = std::make_unique<ui::FrameTarget>(width, height, 1, ui::Depth::colour_only);  // as the window's
   retained_ = std::make_unique<RetainedFrame>();
   app_ = std::make_unique<App>(std::move(options));
 }
@@ -130,6 +130,7 @@ void HeadlessApp::settle() {
 }
 
 ui::Image HeadlessApp::whole_redraw() {
+  // (With a depth buffer, unlike the window: a frame drawn whole is the same either way.)
   if (!whole_) whole_ = std::make_unique<ui::FrameTarget>(width_, height_, 1);
   whole_->begin(kWindowBackground.x, kWindowBackground.y, kWindowBackground.z, kWindowBackground.w);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

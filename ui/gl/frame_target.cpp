@@ -9,7 +9,8 @@
 
 namespace es::ui {
 
-FrameTarget::FrameTarget(int width, int height, int samples) : width_(width), height_(height) {
+FrameTarget::FrameTarget(int width, int height, int samples, Depth depth)
+    : width_(width), height_(height), depth_(depth) {
   if (width <= 0 || height <= 0) throw std::runtime_error("frame target needs a positive size");
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -42,21 +43,25 @@ void FrameTarget::create() {
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture_, 0);
 
-  // Depth storage goes with whichever framebuffer is drawn into.
-  glGenRenderbuffers(1, &msaa_depth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  // Depth storage (if any) goes with whichever framebuffer is drawn into. Without
+  // multisampling that is the texture's: no resolve blit (it costs as much as a whole 2-D figure
+  // on llvmpipe), the shaders antialias lines, points and text.
+  const bool depth = depth_ == Depth::with_depth;
+  if (depth) glGenRenderbuffers(1, &msaa_depth_);
   if (samples_ > 1) {
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+    if (depth) {
+      glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+    }
     glGenRenderbuffers(1, &msaa_color_);
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  } else {
-    // Without multisampling draw straight into the texture: no resolve blit (it costs as much
-    // as a whole 2-D figure on llvmpipe), the shaders antialias lines, points and text.
+    if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  } else if (depth) {
+    glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
   }
@@ -85,7 +90,7 @@ void FrameTarget::begin(float r, float g, float b, float a) {
   glDisable(GL_SCISSOR_TEST);
   glClearColor(r, g, b, a);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(depth_ == Depth::with_depth ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_COLOR_BUFFER_BIT);
 }
 
 void FrameTarget::resolve() {

@@ -134,6 +134,10 @@ int run_window(WindowOptions o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  // ImGui draws without depth or stencil, and llvmpipe rasterises into a buffer without them
+  // faster (ui::Depth in frame_target.hpp). The pictures have targets of their own.
+  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   GLFWwindow* window = glfwCreateWindow(o.width, o.height, "Empowered Skills Studio", nullptr, nullptr);
   if (!window) {
     std::cerr << "error: could not open a window with an OpenGL 3.3 core context\n";

@@ -20,7 +20,8 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   height_ = h;
   if (kept_in_ == KeptIn::own_framebuffer) {
     if (!kept_) {
-      kept_ = std::make_unique<ui::FrameTarget>(w, h, 1);  // (a first size: invalidated above)
+      // (A first size: invalidated above.) ImGui draws without depth: see ui::Depth.
+      kept_ = std::make_unique<ui::FrameTarget>(w, h, 1, ui::Depth::colour_only);
     } else if (w != kept_->width() || h != kept_->height()) {
       kept_->resize(w, h);
     }

@@ -7,6 +7,7 @@
 #include "engine/core/error.hpp"
 #include "tests/ui/golden.hpp"
 #include "tests/ui/test_renderer.hpp"
+#include "ui/draw/debug_draw.hpp"
 #include "ui/gl/frame_target.hpp"
 #include "ui/gl/gl.hpp"
 #include "ui/gl/shader_sources.hpp"
@@ -107,6 +108,37 @@ TEST(FrameTarget, PrimitivesGolden) {
   const Image img = r.render(dl, 320, 200);
   const std::string msg = testing::check_golden("primitives", img);
   EXPECT_TRUE(msg.empty()) << msg;
+}
+
+// The window's frames are drawn into targets without depth (ui::Depth): such a target has no
+// depth attachment, and 2-D drawing into it gives the very pixels it gives with one.
+TEST(FrameTarget, AColourOnlyTargetHasNoDepthBufferAndDraws2DAlike) {
+  testing::renderer();  // its context current
+  DrawList dl;
+  dl.begin_overlay(96, 64);
+  dl.rect_filled(8, 8, 60, 40, Color::rgb(0x9ecae1));
+  dl.circle_filled({70, 30}, 20, Color::rgb(0xfdae6b));
+  dl.line(Eigen::Vector2f(4.0f, 60.0f), Eigen::Vector2f(92.0f, 4.0f), series_color(2), 2.5f);
+  default_font().draw(dl, {48, 44}, "β = 1.5", {.size = 14, .align_x = 0.5f});
+  DebugDraw dd;
+  for (const int samples : {1, 4}) {
+    Image drawn[2];
+    for (const Depth depth : {Depth::with_depth, Depth::colour_only}) {
+      FrameTarget target(96, 64, samples, depth);
+      EXPECT_EQ(target.depth(), depth);
+      target.begin(1, 1, 1, 1);
+      GLint type = -1;
+      glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE,
+                                            &type);
+      EXPECT_EQ(type, depth == Depth::with_depth ? GL_RENDERBUFFER : GL_NONE) << samples << " samples";
+      dd.draw(dl, 96, 64);
+      target.resolve();
+      drawn[depth == Depth::with_depth ? 0 : 1] = target.read_pixels();
+      EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    }
+    EXPECT_EQ(drawn[0].rgba, drawn[1].rgba) << samples << " samples";
+    EXPECT_NE(drawn[1].pixel(20, 20)[0], 255);  // something was drawn
+  }
 }
 
 }  // namespace
