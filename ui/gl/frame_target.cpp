@@ -43,26 +43,25 @@ void FrameTarget::create() {
   glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, resolve_texture_, 0);
 
-  // Depth storage (if any) goes with whichever framebuffer is drawn into. Without
-  // multisampling that is the texture's: no resolve blit (it costs as much as a whole 2-D figure
-  // on llvmpipe), the shaders antialias lines, points and text.
-  const bool depth = depth_ == Depth::with_depth;
-  if (depth) glGenRenderbuffers(1, &msaa_depth_);
   if (samples_ > 1) {
-    if (depth) {
-      glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
-    }
     glGenRenderbuffers(1, &msaa_color_);
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_color_);
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width_, height_);
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  } else if (depth) {
+  }
+  // Depth storage (if any) goes with the framebuffer bound now, the one drawn into. Without
+  // multisampling that is the texture's: no resolve blit (it costs as much as a whole 2-D figure
+  // on llvmpipe), the shaders antialias lines, points and text.
+  if (depth_ == Depth::with_depth) {
+    glGenRenderbuffers(1, &msaa_depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
+    if (samples_ > 1) {
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width_, height_);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width_, height_);
+    }
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
   }
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {

@@ -144,8 +144,8 @@ void ViewCanvas::take_finished() {
   // llvmpipe on this thread before the call returns: from an RGBA8 texture filled with R, G,
   // B, A bytes, the passes of a frame with a new picture took 0.53 ms on this thread, now 0.14
   // (table tennis, 1280 x 720); the idle learning window's median frame is 1.95-2.25 against
-  // 2.44-2.81 ms on each task, its p95 0.26-0.81 ms lower. Sampled by ImGui's quad, either storage gives the
-  // same colours.
+  // 2.44-2.81 ms on each task, its p95 0.26-0.81 ms lower. Sampled by ImGui's quad, either
+  // storage gives the same colours.
   if (u.width == p.image.width && u.height == p.image.height) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_BGRA, GL_UNSIGNED_BYTE, p.image.bgra.data());
   } else {
