@@ -55,6 +55,32 @@ TEST(DrawPasses, ACoverTakesItsPartOfARectangleAndEverythingElseIsDrawnOnceAsBef
   EXPECT_EQ(none[0].first, 0u);
 }
 
+// Two damaged rectangles that overlap over a cover (two changed pieces of one picture): each
+// pixel still in one pass only. A pass over a cover draws what lies over the cover without
+// clearing, so a pixel in two passes had a translucent box over the scene blended twice.
+TEST(DrawPasses, OverlappingDamageOverACoverIsDrawnInOnePassAPixel) {
+  const std::vector<PixelRect> damage = {{20, 20, 90, 120}, {60, 100, 180, 140}, {150, 0, 160, 10}};
+  const std::vector<OpaqueCover> covers = {{4, {0, 0, 200, 150}}};
+  const auto at = holders(plan_passes(damage, covers), 200, 150);
+  for (int y = 0; y < 150; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      bool damaged = false;
+      for (const PixelRect& r : damage) damaged = damaged || (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1);
+      const std::size_t n = at[static_cast<std::size_t>(y * 200 + x)].size();
+      if (damaged) {
+        ASSERT_EQ(n, 1u) << "pixel " << x << ", " << y;
+      } else {
+        ASSERT_LE(n, 1u) << "pixel " << x << ", " << y;
+      }
+    }
+  }
+  // Unions of unions: a chain of three, each overlapping the next, is one rectangle.
+  EXPECT_EQ(es::studio::without_overlaps({{0, 0, 10, 10}, {20, 0, 30, 10}, {5, 5, 25, 8}, {50, 50, 60, 60}}),
+            (std::vector<PixelRect>{{0, 0, 30, 10}, {50, 50, 60, 60}}));
+  EXPECT_EQ(es::studio::without_overlaps({{0, 0, 10, 10}, {10, 0, 20, 10}, {3, 3, 3, 9}}),
+            (std::vector<PixelRect>{{0, 0, 10, 10}, {10, 0, 20, 10}}));  // touching is not overlapping
+}
+
 TEST(DrawPasses, WhereCoversOverlapTheLastDrawnWinsAndASmallOverlapIsNotWorthAPass) {
   // Cover 2 (command 9) is drawn after cover 1 (command 3), over part of it.
   const std::vector<OpaqueCover> covers = {{3, {0, 0, 120, 100}}, {9, {60, 40, 200, 150}}};
@@ -94,7 +120,7 @@ TEST(DrawPasses, ManyCoversStayWithinThePassLimitAndStillDrawEveryPixelOnce) {
     damage.push_back({x, 0, x + 100, 100});
     covers.push_back({static_cast<std::size_t>(i + 1), {x + 5, 5, x + 95, 95}});
   }
-  damage.push_back({40, 40, 60, 60});  // inside the first: planned on its own, drawn twice
+  damage.push_back({40, 40, 60, 60});  // inside the first: planned with it, drawn once
   const auto passes = plan_passes(damage, covers);
   EXPECT_LE(passes.size(), es::studio::kMaxPasses);
   int covered = 0;
@@ -105,8 +131,7 @@ TEST(DrawPasses, ManyCoversStayWithinThePassLimitAndStillDrawEveryPixelOnce) {
   for (int y = 0; y < 100; ++y) {
     for (int x = 0; x < 720; ++x) {
       const bool damaged = x % 120 < 100;
-      const bool twice = x >= 40 && x < 60 && y >= 40 && y < 60;
-      ASSERT_EQ(at[static_cast<std::size_t>(y * 720 + x)].size(), twice ? 2u : damaged ? 1u : 0u) << x << ", " << y;
+      ASSERT_EQ(at[static_cast<std::size_t>(y * 720 + x)].size(), damaged ? 1u : 0u) << x << ", " << y;
     }
   }
 }

@@ -81,13 +81,28 @@ std::vector<OpaqueCover> find_covers(const ImDrawData& frame, const std::functio
   return covers;
 }
 
+std::vector<PixelRect> without_overlaps(std::vector<PixelRect> rects) {
+  std::erase_if(rects, [](const PixelRect& r) { return r.empty(); });
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < rects.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < rects.size() && !merged; ++j) {
+        if (rects[i].intersected(rects[j]).empty()) continue;
+        merge_pair(rects, {i, j, 0});
+        merged = true;
+      }
+    }
+  }
+  return rects;
+}
+
 std::vector<DrawPass> plan_passes(const std::vector<PixelRect>& damage, const std::vector<OpaqueCover>& covers) {
   struct Piece {
     PixelRect rect;
     std::size_t limit;  // only the covers before this one may overlap it
   };
   std::vector<Piece> todo;
-  for (const PixelRect& r : damage) todo.push_back({r, covers.size()});
+  for (const PixelRect& r : without_overlaps(damage)) todo.push_back({r, covers.size()});
   std::vector<DrawPass> passes;
   while (!todo.empty()) {
     const Piece p = todo.back();

@@ -58,7 +58,14 @@ std::vector<OpaqueCover> find_covers(const ImDrawData& frame, const std::functio
 // that holds at least half of it (a picture that arrived, not a whole frame with three pictures
 // in it: split, that was 23 ms a frame against 16 ms drawn in one pass), and at least
 // kMinCoverArea pixels. At most kMaxPasses passes, or as many as `damage` has rectangles if more.
+// Passes never overlap: `damage`'s rectangles that overlap are planned as their union. A pass over
+// a cover does not clear; it draws what lies over the cover onto the texels copied before the
+// passes, so a second pass over the same pixels drew that twice (a translucent box over the
+// scene, where two of the scene's changed pieces overlapped: 704 pixels blended twice).
 std::vector<DrawPass> plan_passes(const std::vector<PixelRect>& damage, const std::vector<OpaqueCover>& covers);
+
+// `rects` with every two that overlap replaced by their union, until none overlap (none empty).
+std::vector<PixelRect> without_overlaps(std::vector<PixelRect> rects);
 
 inline constexpr std::int64_t kMinCoverArea = 4096;  // a pass costs a vertex upload of every list
 inline constexpr std::size_t kMaxPasses = 24;
