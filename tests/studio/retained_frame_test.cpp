@@ -13,6 +13,7 @@
 
 #include "tests/studio/headless_app.hpp"
 #include "ui/export/image_compare.hpp"
+#include "ui/studio/view_canvas.hpp"
 
 using namespace es::studio;
 using es::studio::testing::HeadlessApp;
@@ -76,6 +77,9 @@ Shares every_frame_equals_it_drawn_whole(AppOptions o, int min_covered = 0) {
     const long differ = pixels_differing(kept, whole);
     EXPECT_EQ(differ, 0) << "pixels differ in frame " << i << " (" << 100 * share << " % redrawn)";
     if (differ) break;
+    // (The frame drawn whole samples the same textures: a picture uploaded in part is checked
+    // against the picture itself.)
+    EXPECT_TRUE(ViewCanvas::textures_hold_their_pictures()) << "frame " << i;
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
   return s;
@@ -91,13 +95,16 @@ TEST(RetainedFrame, EveryFrameDrawnWhereItChangedEqualsItDrawnWhole) {
   EXPECT_GT(s.partial, 5);
 }
 
-// As in the window: pictures drawn on a thread of their own arrive as new textures, and each
-// is drawn over nothing it hides: copied where it shows its texels one to a pixel, with the
-// overlay over the scene drawn after it.
+// As in the window: pictures drawn on a thread of their own arrive and are uploaded into their
+// canvas's texture where they changed (picture_changes.hpp), under the same texture name, which
+// the frame's damage must still see; and each is drawn over nothing it hides: copied where it
+// shows its texels one to a pixel, with the overlay over the scene drawn after it.
 TEST(RetainedFrame, WithAPictureThreadEveryFrameEqualsItDrawnWholeAndPicturesHideWhatIsUnder) {
   AppOptions o = test_options("reacher", 20);
   o.picture_context = es::studio::testing::headless_picture_context();
+  const std::uint64_t partial_before = ViewCanvas::partial_uploads();
   const Shares s = every_frame_equals_it_drawn_whole(std::move(o), 4);
+  EXPECT_GE(ViewCanvas::partial_uploads() - partial_before, 4u) << "no picture was uploaded in part";
   EXPECT_GT(s.partial, 5);
   EXPECT_GE(s.covered, 4);
   EXPECT_GE(s.copied, 4);

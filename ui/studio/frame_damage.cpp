@@ -43,17 +43,6 @@ bool whole_pixel(const ImVec2& p) {
   return std::abs(p.x) < 1e6f && std::abs(p.y) < 1e6f && p.x == std::floor(p.x) && p.y == std::floor(p.y);
 }
 
-// Adds `r` to at most FrameDamage::kMaxRects rectangles, merging the pair whose union adds the
-// fewest pixels when there would be more.
-void add_rect(std::vector<PixelRect>& rects, const PixelRect& r) {
-  if (r.empty()) return;
-  for (const PixelRect& q : rects) {
-    if (q.united(r) == q) return;  // already inside one
-  }
-  rects.push_back(r);
-  if (static_cast<int>(rects.size()) > FrameDamage::kMaxRects) merge_pair(rects, cheapest_pair(rects));
-}
-
 }  // namespace
 
 RectPair cheapest_pair(const std::vector<PixelRect>& rects) {
@@ -70,6 +59,15 @@ RectPair cheapest_pair(const std::vector<PixelRect>& rects) {
 void merge_pair(std::vector<PixelRect>& rects, const RectPair& pair) {
   rects[pair.i] = rects[pair.i].united(rects[pair.j]);
   rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(pair.j));
+}
+
+void add_merging(std::vector<PixelRect>& rects, const PixelRect& r, std::size_t max_rects) {
+  if (r.empty()) return;
+  for (const PixelRect& q : rects) {
+    if (q.united(r) == q) return;  // already inside one
+  }
+  rects.push_back(r);
+  while (rects.size() > std::max<std::size_t>(max_rects, 1)) merge_pair(rects, cheapest_pair(rects));
 }
 
 PixelRect triangle_pixels(const ImVec2& a, const ImVec2& b, const ImVec2& c) {
@@ -100,7 +98,7 @@ void FrameDamage::add(std::vector<PixelRect>& rects, const Triangle& t) const {
   const int margin = whole_pixel(t.v[0].pos) && whole_pixel(t.v[1].pos) && whole_pixel(t.v[2].pos) ? 0 : 1;
   const PixelRect box{shaded.x0 - margin, shaded.y0 - margin, shaded.x1 + margin, shaded.y1 + margin};
   const PixelRect clip{floor_px(t.clip.x), floor_px(t.clip.y), ceil_px(t.clip.z), ceil_px(t.clip.w)};
-  add_rect(rects, box.intersected(clip).intersected(PixelRect{0, 0, width_, height_}));
+  add_merging(rects, box.intersected(clip).intersected(PixelRect{0, 0, width_, height_}), kMaxRects);
 }
 
 bool FrameDamage::same_triangle(const Triangle& p, const Triangle& q) {

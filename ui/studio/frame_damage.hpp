@@ -47,6 +47,9 @@ struct RectPair {
 // in place of the two.
 RectPair cheapest_pair(const std::vector<PixelRect>& rects);
 void merge_pair(std::vector<PixelRect>& rects, const RectPair& pair);
+// Adds `r` (if not empty, nor inside one of `rects`), then merges the cheapest pair while there
+// are more than `max_rects`.
+void add_merging(std::vector<PixelRect>& rects, const PixelRect& r, std::size_t max_rects);
 
 // The pixels a triangle with corners `a`, `b`, `c` can shade: a pixel is drawn when its centre is
 // inside, so within [floor(min), ceil(max)) of its corners (clamped to +-1e6 so that huge values

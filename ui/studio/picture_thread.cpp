@@ -7,6 +7,7 @@
 #include "engine/core/thread_priority.hpp"
 #include "ui/draw/debug_draw.hpp"
 #include "ui/gl/frame_target.hpp"
+#include "ui/studio/picture_changes.hpp"
 
 namespace es::studio {
 
@@ -79,6 +80,7 @@ void PictureThread::run(const ContextFactory& make_context) {
       // GL objects of this context, gone before it is.
       ui::DebugDraw dd;
       std::map<const void*, std::unique_ptr<ui::FrameTarget>> targets;
+      std::map<const void*, ui::BgraImage> last_drawn;  // each canvas's last picture, to compare with
       for (;;) {
         const void* canvas = nullptr;
         Job job;
@@ -108,15 +110,22 @@ void PictureThread::run(const ContextFactory& make_context) {
         target->begin(1, 1, 1, 1);
         dd.draw(dl, job.width, job.height);
         target->resolve();
-        Picture p{target->read_bgra(), 0.0};
+        Picture p;
+        p.image = target->read_bgra();
         p.opaque = true;
         for (std::size_t a = 3; a < p.image.bgra.size() && p.opaque; a += 4) p.opaque = p.image.bgra[a] == 0xFF;
+        ui::BgraImage& last = last_drawn[canvas];
+        p.changed = changed_pixels(last, p.image);
+        last = p.image;
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        // The lock is held for a swap only. The picture it replaces (one the UI thread did not
-        // take) is freed after it: freeing an image is an munmap, and this thread runs below
-        // the UI thread, so any wait while it holds the lock would be the UI thread's.
+        // The lock is held for a swap only (and, over a picture the UI thread did not take, the
+        // union of a few rectangles: the new one shows what changed since the UI thread's). The
+        // picture it replaces is freed after it: freeing an image is an munmap, and this thread
+        // runs below the UI thread, so any wait while it holds the lock would be the UI thread's.
         {
           std::lock_guard lock(mutex_);
+          const auto untaken = finished_.find(canvas);
+          if (untaken != finished_.end()) p.changed = changes_over_both(untaken->second.changed, p.changed);
           std::swap(finished_[canvas], p);
         }
         drawn_.fetch_add(1, std::memory_order_relaxed);

@@ -28,6 +28,7 @@
 
 #include "ui/draw/draw_list.hpp"
 #include "ui/gl/image.hpp"
+#include "ui/studio/picture_changes.hpp"
 
 namespace es::studio {
 
@@ -46,6 +47,9 @@ class PictureThread {
     ui::BgraImage image;   // in the window's byte order (view_canvas.cpp says why)
     double seconds = 0.0;  // the picture thread's time for it (draw, rasterise, read back)
     bool opaque = false;   // every pixel of alpha 1 (checked here, off the UI thread)
+    // The pixels that differ from the canvas's picture before this one (and the one before
+    // that, where the UI thread never took it). Found here, off the UI thread.
+    PictureChanges changed;
   };
 
   explicit PictureThread(ContextFactory make_context);

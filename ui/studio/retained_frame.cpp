@@ -6,6 +6,7 @@
 
 #include "ui/gl/gl.hpp"
 #include "ui/studio/draw_passes.hpp"
+#include "ui/studio/picture_changes.hpp"
 #include "ui/studio/view_canvas.hpp"
 
 namespace es::studio {
@@ -30,6 +31,14 @@ bool RetainedFrame::draw(ImDrawData& frame, const ImVec4& clear) {
   in_place_redraws_ = ViewCanvas::in_place_redraws();
   std::vector<PixelRect>& rects = damage_rects_;
   rects = damage_.compare(frame);
+  // And where a picture changed under its texture's name, which the lists cannot show. Those
+  // rectangles come on top of the lists' own: merged into them, a picture's pieces made the
+  // lists' rectangles larger (the samples table's two columns one rectangle: 0.92 against 0.69
+  // ms of rasteriser time, table tennis), where a piece of an opaque picture is a copy of its
+  // texels.
+  for (const PixelRect& r : ViewCanvas::take_changed_pixels()) {
+    add_merging(rects, r.intersected({0, 0, w, h}), FrameDamage::kMaxRects + kMaxPictureChanges);
+  }
   // FrameDamage's rectangles are in display pixels; under a framebuffer scale other than 1 it
   // reports the whole display, which is the whole framebuffer. GL's rows count from the bottom.
   const bool scaled = frame.FramebufferScale.x != 1 || frame.FramebufferScale.y != 1;

@@ -3,9 +3,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "ui/gl/gl.hpp"
+#include "ui/studio/picture_changes.hpp"
 #include "ui/studio/picture_thread.hpp"
 #include "ui/studio/picture_turns.hpp"
 
@@ -25,6 +27,12 @@ PictureTurns& picture_turns() {
   return turns;
 }
 
+// What the canvases' uploads changed on the screen since RetainedFrame last asked (UI thread only).
+std::vector<PixelRect>& changed_on_screen() {
+  static std::vector<PixelRect> rects;
+  return rects;
+}
+
 ImTextureID texture_id(unsigned texture) {
   return reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture));
 }
@@ -37,9 +45,7 @@ ViewCanvas::ViewCanvas(int samples) : samples_(samples) {
 
 const ViewCanvas::Uploaded* ViewCanvas::uploaded(ImTextureID texture) {
   for (const ViewCanvas* c : live_canvases()) {
-    for (const Uploaded& u : c->uploaded_) {
-      if (u.texture && texture_id(u.texture) == texture) return &u;
-    }
+    if (c->uploaded_.texture && texture_id(c->uploaded_.texture) == texture) return &c->uploaded_;
   }
   return nullptr;
 }
@@ -58,13 +64,30 @@ std::optional<ViewCanvas::CopySource> ViewCanvas::copy_source(ImTextureID textur
   return CopySource{u->framebuffer, u->width, u->height};
 }
 
+std::vector<PixelRect> ViewCanvas::take_changed_pixels() {
+  std::vector<PixelRect> rects;
+  rects.swap(changed_on_screen());
+  return rects;
+}
+
+bool ViewCanvas::textures_hold_their_pictures() {
+  for (const ViewCanvas* c : live_canvases()) {
+    const Uploaded& u = c->uploaded_;
+    if (!u.texture || c->target_) continue;
+    std::vector<std::uint8_t> texels(std::size_t{4} * static_cast<std::size_t>(u.width) * u.height);
+    glBindTexture(GL_TEXTURE_2D, u.texture);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_BGRA, GL_UNSIGNED_BYTE, texels.data());
+    if (c->shown_.width != u.width || c->shown_.height != u.height || texels != c->shown_.bgra) return false;
+  }
+  return true;
+}
+
 ViewCanvas::~ViewCanvas() {
   std::erase(live_canvases(), this);
   picture_turns().forget(this);
-  for (Uploaded& u : uploaded_) {
-    if (u.framebuffer) glDeleteFramebuffers(1, &u.framebuffer);
-    if (u.texture) glDeleteTextures(1, &u.texture);
-  }
+  if (uploaded_.framebuffer) glDeleteFramebuffers(1, &uploaded_.framebuffer);
+  if (uploaded_.texture) glDeleteTextures(1, &uploaded_.texture);
 }
 
 bool ViewCanvas::threaded() const {
@@ -120,21 +143,39 @@ void ViewCanvas::render(ui::DebugDraw& dd, const ui::DrawList& dl, int w, int h,
 }
 
 void ViewCanvas::take_finished() {
-  // At most one picture a frame: the textures are used in turn, so a second take in one frame
-  // would overwrite the texture the last frame showed, under the name it showed it by.
+  // At most one picture a frame for a canvas, however many times a frame draws it: each image()
+  // of it in a frame shows the same texture, and its changes are placed on the screen once.
   const int frame = ImGui::GetFrameCount();
   if (!pictures_ || taken_frame_ == frame) return;
-  if (std::optional<PictureThread::Picture> newer = pictures_->take(this)) pending_ = std::move(newer);
+  if (std::optional<PictureThread::Picture> newer = pictures_->take(this)) {
+    // The one waiting is never shown: the newer one's changes must cover its changes too.
+    if (pending_) newer->changed = changes_over_both(pending_->changed, newer->changed);
+    pending_ = std::move(newer);
+  }
   if (!pending_) return;
   if (!picture_turns().take_turn(this, frame)) return;  // shown from its last version meanwhile
   PictureThread::Picture p = std::move(*pending_);
   pending_.reset();
   taken_frame_ = frame;
   thread_cost_ = p.seconds;
-  // Two textures, used in turn: the upload never writes the texture the last frame showed (the
-  // driver might wait for that frame), and one of the same size is overwritten in place.
-  shown_index_ = 1 - shown_index_;
-  Uploaded& u = uploaded_[shown_index_];
+  upload(p);
+  shown_ = std::move(p.image);
+}
+
+void ViewCanvas::upload(const PictureThread::Picture& p) {
+  // One texture, written in place where the picture changed (picture_changes.hpp): a new
+  // picture of the scene changes 3-9% of its pixels, and only those are uploaded, copied into
+  // the kept frame and then to the screen. (Two textures used in turn, so that an upload never
+  // wrote the one the last frame showed, made every picture a new texture name in the draw
+  // lists: all of it damage.) Under llvmpipe the last frame is done with the texture when the
+  // next begins: its present waits for the rasteriser.
+  Uploaded& u = uploaded_;
+  if (u.texture && p.changed.none() && u.width == p.image.width && u.height == p.image.height) {
+    u.opaque = p.opaque;
+    return;  // the same picture
+  }
+  const bool same_size = u.texture && u.width == p.image.width && u.height == p.image.height;
+  const bool in_place = same_size && !p.changed.every_pixel;
   if (!u.texture) glGenTextures(1, &u.texture);
   glBindTexture(GL_TEXTURE_2D, u.texture);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -146,8 +187,22 @@ void ViewCanvas::take_finished() {
   // (table tennis, 1280 x 720); the idle learning window's median frame is 1.95-2.25 against
   // 2.44-2.81 ms on each task, its p95 0.26-0.81 ms lower. Sampled by ImGui's quad, either
   // storage gives the same colours.
-  if (u.width == p.image.width && u.height == p.image.height) {
+  if (in_place) {
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, u.width);
+    for (const PixelRect& r : p.changed.rects) {
+      glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x0);
+      glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y0);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_BGRA, GL_UNSIGNED_BYTE,
+                      p.image.bgra.data());
+    }
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    partial_uploads_.fetch_add(1, std::memory_order_relaxed);
+    uploaded_changes_ = p.changed;
+  } else if (same_size) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, u.width, u.height, GL_BGRA, GL_UNSIGNED_BYTE, p.image.bgra.data());
+    uploaded_changes_ = PictureChanges{};
   } else {
     u.width = p.image.width;
     u.height = p.image.height;
@@ -162,9 +217,9 @@ void ViewCanvas::take_finished() {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, u.framebuffer);
     glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, u.texture, 0);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
+    uploaded_changes_ = PictureChanges{};
   }
   u.opaque = p.opaque;
-  shown_ = std::move(p.image);
 }
 
 void ViewCanvas::image(int width, int height) {
@@ -180,8 +235,30 @@ void ViewCanvas::image(int width, int height) {
     // GL's rows start at the bottom.
     ImGui::Image(texture_id(target_->texture()), ImVec2(w, h), ImVec2(0, 1), ImVec2(1, 0));
   } else {
-    ImGui::Image(texture_id(uploaded_[shown_index_].texture), ImVec2(w, h));  // its image is top row first
+    ImGui::Image(texture_id(uploaded_.texture), ImVec2(w, h));  // its image is top row first
+    place_changes(w, h);
   }
+}
+
+void ViewCanvas::place_changes(float w, float h) {
+  if (uploaded_changes_.none()) return;
+  // Where the image just drawn shows the texels that changed: one texel to a pixel at its own
+  // size (a margin of a pixel where its corner is not on a pixel's), else all of it.
+  const ImVec2 at = ImGui::GetItemRectMin();
+  const int x = static_cast<int>(std::floor(at.x)), y = static_cast<int>(std::floor(at.y));
+  const PixelRect all{x, y, static_cast<int>(std::ceil(at.x + w)), static_cast<int>(std::ceil(at.y + h))};
+  const bool own_size = w == static_cast<float>(uploaded_.width) && h == static_cast<float>(uploaded_.height);
+  std::vector<PixelRect>& on_screen = changed_on_screen();
+  if (uploaded_changes_.every_pixel || !own_size) {
+    add_merging(on_screen, all, kMaxPictureChanges);
+  } else {
+    const int margin = at.x == static_cast<float>(x) && at.y == static_cast<float>(y) ? 0 : 1;
+    for (const PixelRect& r : uploaded_changes_.rects) {
+      const PixelRect moved{x + r.x0 - margin, y + r.y0 - margin, x + r.x1 + margin, y + r.y1 + margin};
+      add_merging(on_screen, moved.intersected(all), kMaxPictureChanges);
+    }
+  }
+  uploaded_changes_ = PictureChanges{false, {}};
 }
 
 ui::Image ViewCanvas::read_pixels() const {

@@ -10,10 +10,12 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "ui/draw/debug_draw.hpp"
 #include "ui/gl/frame_target.hpp"
 #include "ui/gl/image.hpp"
+#include "ui/studio/frame_damage.hpp"
 #include "ui/studio/picture_thread.hpp"
 
 namespace es::studio {
@@ -81,6 +83,17 @@ class ViewCanvas {
     int width = 0, height = 0;
   };
   static std::optional<CopySource> copy_source(ImTextureID texture);
+  // The pixels of the display (ImGui's coordinates) whose picture changed since the last call
+  // under a texture of the same name, which ImGui's draw lists cannot show (frame_damage.hpp):
+  // a picture from the picture thread is uploaded into its canvas's texture in place, only
+  // where it differs from the last (picture_changes.hpp). At most kMaxPictureChanges
+  // rectangles; RetainedFrame redraws them. The UI thread's: call it there only.
+  static std::vector<PixelRect> take_changed_pixels();
+  // How many pictures from the picture thread were uploaded in part, in this process (tests).
+  static std::uint64_t partial_uploads() { return partial_uploads_.load(std::memory_order_relaxed); }
+  // Whether every canvas's texture holds the picture it last took, texel for texel (tests: a
+  // picture uploaded in part must leave the texture as a whole upload would). UI thread only.
+  static bool textures_hold_their_pictures();
   // Whether a finished picture can be shown.
   bool ready() const { return target_ != nullptr || shown_.width > 0; }
   ui::Image read_pixels() const;
@@ -94,6 +107,9 @@ class ViewCanvas {
   void take_finished();
 
   static inline std::atomic<std::uint64_t> in_place_redraws_{0};
+  static inline std::atomic<std::uint64_t> partial_uploads_{0};
+  void upload(const PictureThread::Picture& p);
+  void place_changes(float w, float h);  // after the image is drawn, where it is on the screen
   int samples_;
   int taken_frame_ = -1;                           // ImGui's frame count at the last picture taken
   std::optional<PictureThread::Picture> pending_;  // finished, waiting for its turn (picture_turns.hpp)
@@ -105,9 +121,11 @@ class ViewCanvas {
     int width = 0, height = 0;
     bool opaque = false;
   };
-  Uploaded uploaded_[2];                                 // from the picture thread: its pictures, uploaded in turn
+  Uploaded uploaded_;                                    // from the picture thread: its latest picture
   static const Uploaded* uploaded(ImTextureID texture);  // of the canvases alive, or null
-  int shown_index_ = 0;
+  // What the last upload changed, in the picture's pixels, for image() to place on the screen;
+  // none once placed.
+  PictureChanges uploaded_changes_{false, {}};
   ui::BgraImage shown_;  // the last one, kept for read_pixels()
   int asked_w_ = 0, asked_h_ = 0;
   std::uint64_t view_ = 0, data_ = 0;
