@@ -29,10 +29,12 @@ TEST(DataRedraws, TheCurvesFollowTheLearnerWhileTheSceneRedrawsInEveryFrame) {
   const es::ui::Image before = st.curves.read_pixels();
   const int at = st.frame_snapshot->iteration;
   ASSERT_TRUE(es::studio::testing::frames_until(h, [&] { return st.frame_snapshot->iteration >= at + 10; }));
-  h.frame(2);
-  const es::ui::Image after = st.curves.read_pixels();
-  ASSERT_EQ(before.rgba.size(), after.rgba.size());
-  EXPECT_NE(before.rgba, after.rgba) << "the curves still show iteration " << at << " or earlier";
+  // Then frames until the curves show it (a redraw waits three times the last one's cost, which
+  // a loaded machine makes longer than the reacher's ten iterations: two frames were not always
+  // enough); with the bug they never do.
+  const bool redrawn = es::studio::testing::frames_until(
+      h, [&] { return st.curves.read_pixels().rgba != before.rgba; }, 1000);
+  EXPECT_TRUE(redrawn) << "the curves still show iteration " << at << " or earlier";
 }
 
 }  // namespace
