@@ -15,7 +15,7 @@ namespace {
 
 bool covers(const std::vector<PixelRect>& rects, int x, int y) {
   for (const PixelRect& r : rects) {
-    if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) return true;
+    if (r.contains(x, y)) return true;
   }
   return false;
 }

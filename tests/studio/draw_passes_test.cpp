@@ -65,7 +65,7 @@ TEST(DrawPasses, OverlappingDamageOverACoverIsDrawnInOnePassAPixel) {
   for (int y = 0; y < 150; ++y) {
     for (int x = 0; x < 200; ++x) {
       bool damaged = false;
-      for (const PixelRect& r : damage) damaged = damaged || (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1);
+      for (const PixelRect& r : damage) damaged = damaged || r.contains(x, y);
       const std::size_t n = at[static_cast<std::size_t>(y * 200 + x)].size();
       if (damaged) {
         ASSERT_EQ(n, 1u) << "pixel " << x << ", " << y;

@@ -227,7 +227,7 @@ TEST_F(ImGuiFrames, RandomEditsChangeNoPixelOutsideTheDamage) {
     for (int y = 0; y < 48; ++y) {
       for (int x = 0; x < 64; ++x) {
         bool inside = false;
-        for (const PixelRect& r : rects) inside = inside || (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1);
+        for (const PixelRect& r : rects) inside = inside || r.contains(x, y);
         if (!inside) {
           ASSERT_TRUE(same(reaching(old_lists, x, y), reaching(new_lists, x, y)))
               << "case " << c << " pixel " << x << ", " << y;

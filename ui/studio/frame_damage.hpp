@@ -32,6 +32,7 @@ struct PixelRect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   bool empty() const { return x1 <= x0 || y1 <= y0; }
   std::int64_t area() const { return empty() ? 0 : std::int64_t{x1 - x0} * (y1 - y0); }
+  bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
   PixelRect united(const PixelRect& o) const;
   PixelRect intersected(const PixelRect& o) const;
   bool operator==(const PixelRect&) const = default;

@@ -64,16 +64,11 @@ PictureChanges changed_pixels(const ui::BgraImage& before, const ui::BgraImage& 
     }
     found.swap(bands);
   }
-  // Two rectangles are one where their union adds fewer pixels than a copy is worth
-  // (copy_rects.hpp): each rectangle is a copy into the frame and one to the screen, and several
-  // small ones cost more than the few pixels they spare.
-  while (found.size() > 1) {
-    const RectPair pair = cheapest_pair(found);
-    if (pair.added > kPixelsPerCopy) break;
-    merge_pair(found, pair);
-  }
+  // Two rectangles are one where their union adds fewer pixels than a copy is worth, as for the
+  // present's copies (copy_rects.hpp): each rectangle is a copy into the frame and one to the
+  // screen, and several small ones cost more than the few pixels they spare.
   PictureChanges changes{false, {}};
-  for (const PixelRect& r : found) add_merging(changes.rects, r, max_rects);
+  for (const PixelRect& r : rects_to_copy(std::move(found))) add_merging(changes.rects, r, max_rects);
   return changes;
 }
 

@@ -170,11 +170,11 @@ void ViewCanvas::upload(const PictureThread::Picture& p) {
   // lists: all of it damage.) Under llvmpipe the last frame is done with the texture when the
   // next begins: its present waits for the rasteriser.
   Uploaded& u = uploaded_;
-  if (u.texture && p.changed.none() && u.width == p.image.width && u.height == p.image.height) {
+  const bool same_size = u.texture && u.width == p.image.width && u.height == p.image.height;
+  if (same_size && p.changed.none()) {
     u.opaque = p.opaque;
     return;  // the same picture
   }
-  const bool same_size = u.texture && u.width == p.image.width && u.height == p.image.height;
   const bool in_place = same_size && !p.changed.every_pixel;
   if (!u.texture) glGenTextures(1, &u.texture);
   glBindTexture(GL_TEXTURE_2D, u.texture);
