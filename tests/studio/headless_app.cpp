@@ -5,6 +5,7 @@
 
 #include "tests/ui/golden.hpp"
 #include "ui/gl/gl.hpp"
+#include "ui/studio/font_sampling.hpp"
 
 namespace es::studio::testing {
 
@@ -67,6 +68,7 @@ void HeadlessApp::frame(int n) {
     io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
     io.DeltaTime = 1.0f / 60.0f;
     ImGui_ImplOpenGL3_NewFrame();
+    sample_font_for_this_frame();
     ImGui::NewFrame();
     app_->frame();
     if (overlay_) overlay_();

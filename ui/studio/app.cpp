@@ -50,6 +50,11 @@ void setup_imgui_style(float font_size) {
   io.ConfigWindowsMoveFromTitleBarOnly = true;
   ImFontConfig cfg;
   cfg.FontDataOwnedByAtlas = false;  // the font lives in the binary (ui/draw/font_data)
+  // Glyphs one texel a pixel on whole pixels, so that the atlas can be sampled nearest
+  // (font_sampling.hpp); ImGui's default, three texels a pixel across and placed to a third of
+  // a pixel, needs linear sampling.
+  cfg.OversampleH = 1;
+  cfg.PixelSnapH = true;
   static const ImWchar kRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2212, 0};  // Latin, Greek, dashes
   io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(ui::font_data()), static_cast<int>(ui::font_size()),
                                  font_size, &cfg, kRanges);
@@ -59,6 +64,7 @@ void setup_imgui_style(float font_size) {
   style.FrameRounding = 3.0f;
   style.GrabRounding = 3.0f;
   style.WindowBorderSize = 1.0f;
+  style.AntiAliasedLinesUseTex = false;  // needs the atlas sampled linear (font_sampling.hpp)
   style.ItemSpacing = ImVec2(6, 5);
   style.Colors[ImGuiCol_WindowBg] = ImVec4(0.97f, 0.97f, 0.97f, 1.0f);
   style.Colors[ImGuiCol_TitleBgActive] = ImVec4(0.20f, 0.38f, 0.60f, 1.0f);

@@ -21,6 +21,7 @@
 #include "ui/headless/egl_context.hpp"
 #include "ui/studio/app_state.hpp"
 #include "ui/studio/config_dir.hpp"
+#include "ui/studio/font_sampling.hpp"
 #include "ui/studio/frame_pacer.hpp"
 #include "ui/studio/frame_stats.hpp"
 #include "ui/studio/glfw_sub_buffer.hpp"
@@ -195,6 +196,7 @@ int run_window(WindowOptions o) {
         glfwPollEvents();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        sample_font_for_this_frame();
         ImGui::NewFrame();
         const auto tb = std::chrono::steady_clock::now();
         app.frame();
